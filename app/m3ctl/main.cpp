@@ -1,0 +1,43 @@
+// m3ctl — scriptable access to the M3 feed-support models: JSON on stdout, errors on stderr.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <optional>
+
+#include "app/m3ctl/Command.hpp"
+#include "core/config/ConfigLoader.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "m3ctl — models, planner and simulations of the M3 feed support.\n"
+        "Lengths in metres, angles in degrees, forces in newtons; poses x,y,z,a,b,c with X-Y-Z "
+        "Euler angles. Output is JSON on stdout; errors go to stderr with a non-zero exit."};
+    app.require_subcommand(1);
+    m3::cli::Context context;
+    context.configPath = M3_DEFAULT_CONFIG;
+    app.add_option("--config", context.configPath, "machine configuration (YAML)")
+        ->capture_default_str();
+    std::optional<m3::Config> loaded;
+    context.config = [&]() -> const m3::Config& {
+        if (!loaded) loaded = m3::loadConfig(context.configPath);
+        return *loaded;
+    };
+    for (auto registrar : m3::cli::registeredCommands()) registrar(app, context);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const m3::ConfigError& e) {
+        std::cerr << "m3ctl: configuration refused: " << e.what() << '\n';
+        return 3;
+    } catch (const m3::cli::RefusedError& e) {
+        std::cerr << "m3ctl: refused: " << e.what() << '\n';
+        return 4;
+    } catch (const m3::cli::UsageError& e) {
+        std::cerr << "m3ctl: " << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "m3ctl: error: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

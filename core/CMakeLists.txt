@@ -1,0 +1,32 @@
+# The core: models, planner and (later) runtime. Plain C++ with Eigen, NLopt, yaml-cpp; no widgets.
+# Each feature folder is its own small library so that it builds and tests on its own; `core`
+# is the one target the rest of the project links.
+
+function(m3_core_feature name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)  # a feature folder not yet written: header-only placeholder
+    add_library(m3_${name} INTERFACE)
+    target_include_directories(m3_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(m3_${name} INTERFACE Eigen3::Eigen ${ARG_DEPS})
+    return()
+  endif()
+  add_library(m3_${name} STATIC ${sources})
+  target_include_directories(m3_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(m3_${name} PUBLIC Eigen3::Eigen ${ARG_DEPS} PRIVATE m3_warnings)
+  set_target_properties(m3_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+m3_core_feature(geometry)
+m3_core_feature(config DEPS m3_geometry yaml-cpp)
+m3_core_feature(catenary)
+m3_core_feature(statics DEPS m3_config m3_catenary)
+m3_core_feature(planner DEPS m3_statics NLopt::nlopt)
+m3_core_feature(stewart DEPS m3_config)
+m3_core_feature(feed DEPS m3_config)
+m3_core_feature(preadjust DEPS m3_geometry)
+m3_core_feature(workspace DEPS m3_planner m3_stewart m3_feed)
+
+add_library(core INTERFACE)
+target_link_libraries(core INTERFACE m3_geometry m3_config m3_catenary m3_statics m3_planner
+                                     m3_stewart m3_feed m3_preadjust m3_workspace)

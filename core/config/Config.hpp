@@ -1,0 +1,124 @@
+#pragma once
+// The controller's nominal model of the machine: every parameter of DESIGN §1 with its unit.
+// Values are SI internally (m, kg, N, s, rad); the YAML file gives degrees where the key says so.
+#include <array>
+#include <string>
+
+#include "core/geometry/Pose.hpp"
+
+namespace m3 {
+
+constexpr int kCableCount = 6;
+constexpr int kLegCount = 6;
+
+struct TowerConfig {
+    double circleDiameterM = 50.0;
+    double heightM = 21.0;           ///< height of the cable exit point (tower top) above ground
+    double firstAzimuthDeg = 0.0;    ///< azimuth of tower 1 from global X, towers every 60 deg CCW
+    std::array<Vec3, kCableCount> topsM{};  ///< derived: cable exit points in the global frame
+};
+
+struct CableConfig {
+    double radiusM = 0.00521;
+    double massPerLengthKgPerM = 0.14;
+    double axialStiffnessN = 8.5e6;  ///< EA
+    double minTensionN = 200.0;      ///< T_min: slack margin
+    double maxTensionN = 5000.0;     ///< T_max: winch torque / rope working load
+};
+
+struct CabinConfig {
+    double diameterM = 1.0;
+    double massKg = 120.0;
+    Vec3 cogM{0.0, 0.0, 0.049};                  ///< cabin alone, cabin frame
+    std::array<Vec3, kCableCount> anchorsM{};    ///< cable i joins the cabin here (cabin frame)
+};
+
+struct StewartConfig {
+    double totalMassKg = 37.3;         ///< everything of the platform the cabin carries
+    double movingMassKg = 12.0;        ///< feed platform + feed (moves with the platform frame)
+    Vec3 movingInertiaKgM2{0.3, 0.3, 0.5};  ///< principal inertia of the moving part about its CoG
+    Vec3 movingCogM{0.0, 0.0, -0.05};  ///< moving part's CoG in the platform frame
+    double legMassKg = 5.5;            ///< one electric cylinder
+    Vec3 fixedCogM{0.0, 0.0, -0.1};    ///< CoG of the non-moving part in the cabin frame
+    double baseJointCircleDiameterM = 0.72;
+    double platformJointCircleDiameterM = 0.28;
+    double basePairSeparationDeg = 33.0;      ///< central angle between the joints of one base pair
+    double platformPairSeparationDeg = 31.0;  ///< same for the platform pairs
+    double basePairAzimuthDeg = 0.0;          ///< azimuth of the first base pair's centre (base frame)
+    Vec3 baseOriginInCabinM{0.0, 0.0, 0.0};   ///< T_base: the base frame in the cabin frame
+    double baseJointZM = 0.0;      ///< z of the base joints in the base frame (derived: home at mid-stroke)
+    double platformJointZM = 0.0;  ///< z of the platform joints in the platform frame
+    double actuatorBasicLengthM = 0.1461;
+    double strokeM = 0.254;
+    double legMinM = 0.0;  ///< joint-to-joint, derived when not given
+    double legMaxM = 0.0;
+    Vec6 homePose = Vec6::Zero();  ///< platform in the local (base) frame, home
+    double taskSphereRadiusM = 0.075;
+    double legMaxSpeedMPerS = 0.305;
+    double legMaxAccelMPerS2 = 7.7;
+    double legMaxForceN = 2670.0;
+    double maxJointAngleDeg = 40.0;  ///< universal/spherical joint cone half-angle from home
+    double encoderCountsPerM = 8192.0 / 0.005;
+    double repeatabilityM = 0.013e-3;
+};
+
+struct WinchConfig {
+    double drumDiameterM = 0.4;
+    double gearRatio = 60.0;
+    double encoderPulsesPerRev = 2500.0;
+    double maxMotorRpm = 2000.0;
+    double ratedTorqueNm = 23.8;
+    double ratedPowerW = 5000.0;
+    double maxDrumTurns = 20.0;
+};
+
+struct TrackerConfig {
+    double rateHz = 330.0;
+    double positionAccuracyM = 5e-6;
+    double orientationAccuracyArcsec = 3.0;
+};
+
+struct ReflectorConfig {
+    double radiusM = 30.0;        ///< spherical reflector radius R
+    double focalRatio = 0.466;    ///< F / R
+    Vec3 centreM{0.0, 0.0, 30.0}; ///< O', the reflector's centre of curvature, global frame
+    double maxZenithDeg = 40.0;
+    double latitudeDeg = 25.0 + 39.0 / 60.0 + 11.0 / 3600.0;
+    double longitudeDeg = 106.0 + 51.0 / 60.0 + 24.0 / 3600.0;
+    double siteHeightM = 1000.0;
+    /// Radius of the focal sphere, R - F.
+    double focalRadiusM() const { return radiusM * (1.0 - focalRatio); }
+};
+
+struct PlannerConfig {
+    double thetaMinDeg = -30.0;  ///< bracket the theta search never leaves
+    double thetaMaxDeg = 30.0;
+    double maxThetaStepDeg = 2.0;     ///< continuity bound between consecutive via points
+    double scanStepDeg = 1.0;         ///< coarse scan that brackets the optimum
+    double toleranceDeg = 1e-4;       ///< NLopt x tolerance
+    double enumerationStepDeg = 0.01; ///< the paper's baseline grid
+    double maxConditionNumber = 1e4;  ///< cond(A) above this is refused as near-singular
+    double cabinTiltFraction = 0.5;   ///< share of the feed's tilt taken by the cabin
+};
+
+struct Config {
+    std::string name = "fast50m";
+    std::string sourcePath;  ///< file it was loaded from
+    double gravityMPerS2 = 9.80665;
+    TowerConfig towers;
+    CableConfig cable;
+    CabinConfig cabin;
+    StewartConfig stewart;
+    WinchConfig winch;
+    TrackerConfig tracker;
+    ReflectorConfig reflector;
+    PlannerConfig planner;
+
+    double cableWeightNPerM() const { return cable.massPerLengthKgPerM * gravityMPerS2; }
+    /// Everything the cables carry: cabin plus the whole Stewart platform at home.
+    double suspendedMassKg() const { return cabin.massKg + stewart.totalMassKg; }
+    /// Centre of gravity of the suspended mass in the cabin frame (platform at home).
+    Vec3 suspendedCogM() const;
+};
+
+}  // namespace m3

@@ -1,0 +1,1 @@
+# Device implementations (simulators and hardware) arrive with the driver-interface work.

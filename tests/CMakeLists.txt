@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per test file, so that each feature builds and runs on its own.
+file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+foreach(test_source ${core_tests})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE core GTest::gtest GTest::gtest_main m3_warnings)
+  target_compile_definitions(${test_name} PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endforeach()
+
+add_subdirectory(app)
+add_subdirectory(bench)

@@ -1,0 +1,8 @@
+# End-to-end tests of m3ctl: runs the real executable and checks its JSON, errors and exit codes.
+add_executable(m3ctl_cli_test m3ctl_cli_test.cpp)
+target_link_libraries(m3ctl_cli_test PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(m3ctl_cli_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                  M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(m3ctl_cli_test m3ctl)
+gtest_discover_tests(m3ctl_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

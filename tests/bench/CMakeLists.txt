@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(bench_sources)
+  add_executable(m3_bench ${bench_sources})
+  target_link_libraries(m3_bench PRIVATE core benchmark::benchmark benchmark::benchmark_main m3_warnings)
+  target_compile_definitions(m3_bench PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
