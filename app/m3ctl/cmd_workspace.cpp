@@ -14,7 +14,6 @@ struct WorkspaceArgs {
     double azimuthStepDeg = 30.0;
     double pathSpacingM = 0.25;
     bool searchAnchors = false;
-    bool details = true;
 };
 
 Json reportToJson(const TargetReport& r, const FeedTarget& t) {
@@ -85,43 +84,62 @@ Json feasibilityMap(const Config& config, const WorkspaceArgs& args) {
               {"cabin_tilt_fraction", config.planner.cabinTiltFraction}}}};
 }
 
+Json layoutToJson(const LayoutScore& s, const Config& config) {
+    Json anchors = Json::array();
+    for (const Vec3& a : s.layout.anchors(config.cabin.diameterM)) anchors.push_back(toJson(a));
+    return {{"family", s.layout.family == AnchorFamily::Mirror ? "mirror" : "threefold"},
+            {"tower_first_azimuth_deg", s.layout.towerFirstAzimuthDeg()},
+            {"z0_m", s.layout.z0M},
+            {"z1_m", s.layout.z1M},
+            {"z2_m", s.layout.z2M},
+            {"d2_deg", s.layout.d2Deg},
+            {"d3_deg", s.layout.d3Deg},
+            {"feasible", s.feasibleCount},
+            {"targets", s.total},
+            {"worst_tension_margin_N", s.worstTensionMarginN},
+            {"worst_cond_A", s.worstCondition},
+            {"anchors_m", anchors}};
+}
+
 Json anchorSearch(const Config& config, const WorkspaceArgs& args) {
     const std::vector<FeedTarget> targets = defaultWorkspaceTargets(
         config.reflector, args.zenithStepDeg, args.azimuthStepDeg, args.pathSpacingM);
     std::vector<LayoutScore> scores;
-    const double heights[][2] = {{0.30, 0.00}, {0.35, 0.05}, {0.40, 0.10}, {0.25, 0.00},
-                                 {0.40, 0.00}, {0.45, 0.15}};
-    for (const auto& h : heights)
-        for (bool evenHigh : {true, false})
-            for (double a = -40.0; a <= 40.0; a += 10.0)
-                for (double b = -40.0; b <= 40.0; b += 10.0) {
-                    if (a == 0.0 && b == 0.0) continue;  // radial six-fold layout: singular
-                    AnchorLayout layout{h[0], h[1], evenHigh, a, b};
-                    scores.push_back(scoreLayout(config, layout, targets));
-                }
-    // Rank: most feasible targets first, then the largest worst-case tension margin.
+    const auto consider = [&](const AnchorLayout& layout) {
+        if (layout.valid(config.cabin.diameterM))
+            scores.push_back(scoreLayout(config, layout, targets));
+    };
+    const std::vector<double> z0s{0.1, 0.2, 0.3};
+    const std::vector<double> z1s{-0.15, -0.1, -0.05, 0.05, 0.1, 0.15};
+    const std::vector<double> d3s{-30.0, -20.0, -10.0, 10.0, 20.0, 30.0};
+    for (double z0 : z0s)
+        for (double z1 : z1s)
+            for (double d3 : d3s) {
+                for (double z2 : {-0.1, 0.0, 0.1})
+                    for (double d2 : {-20.0, 0.0, 20.0})
+                        consider({AnchorFamily::Mirror, z0, z1, z2, d2, d3});
+                consider({AnchorFamily::Threefold, z0, z1, 0.0, 0.0, d3});
+            }
+    // Rank: most feasible targets first, then the best-conditioned worst case.
     std::sort(scores.begin(), scores.end(), [](const LayoutScore& x, const LayoutScore& y) {
         if (x.feasibleCount != y.feasibleCount) return x.feasibleCount > y.feasibleCount;
-        return x.worstTensionMarginN > y.worstTensionMarginN;
+        return x.worstCondition < y.worstCondition;
     });
+    const auto bestOf = [&](AnchorFamily family) {
+        for (const LayoutScore& s : scores)
+            if (s.layout.family == family) return s;
+        return LayoutScore{};
+    };
     Json ranking = Json::array();
     for (std::size_t i = 0; i < std::min<std::size_t>(10, scores.size()); ++i) {
         const LayoutScore& s = scores[i];
-        Json anchors = Json::array();
-        for (const Vec3& a : s.layout.anchors(config.cabin.diameterM, config.towers.firstAzimuthDeg))
-            anchors.push_back(toJson(a));
-        ranking.push_back({{"high_z_m", s.layout.highZM},
-                           {"low_z_m", s.layout.lowZM},
-                           {"even_cables_high", s.layout.evenCablesHigh},
-                           {"offset_a_deg", s.layout.offsetADeg},
-                           {"offset_b_deg", s.layout.offsetBDeg},
-                           {"feasible", s.feasibleCount},
-                           {"targets", s.total},
-                           {"worst_tension_margin_N", s.worstTensionMarginN},
-                           {"worst_cond_A", s.worstCondition},
-                           {"anchors_m", anchors}});
+        ranking.push_back(layoutToJson(s, config));
     }
-    return {{"layouts_searched", scores.size()}, {"targets", targets.size()}, {"best", ranking}};
+    return {{"layouts_searched", scores.size()},
+            {"targets", targets.size()},
+            {"best", ranking},
+            {"best_mirror_symmetric", layoutToJson(bestOf(AnchorFamily::Mirror), config)},
+            {"best_threefold", layoutToJson(bestOf(AnchorFamily::Threefold), config)}};
 }
 
 void addWorkspaceCommand(CLI::App& app, Context& context) {

@@ -1,10 +1,24 @@
 // m3ctl — scriptable access to the M3 feed-support models: JSON on stdout, errors on stderr.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
 #include "app/m3ctl/Command.hpp"
 #include "core/config/ConfigLoader.hpp"
+
+namespace {
+
+// A relative path that does not exist from the working directory is looked up in the source
+// tree the tool was built from, so `build/app/m3ctl` works from anywhere in a checkout.
+std::string resolveConfigPath(const std::string& path) {
+    namespace fs = std::filesystem;
+    if (fs::exists(path) || fs::path(path).is_absolute()) return path;
+    const fs::path inSource = fs::path(M3_SOURCE_DIR) / path;
+    return fs::exists(inSource) ? inSource.string() : path;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -18,7 +32,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     std::optional<m3::Config> loaded;
     context.config = [&]() -> const m3::Config& {
-        if (!loaded) loaded = m3::loadConfig(context.configPath);
+        if (!loaded) loaded = m3::loadConfig(resolveConfigPath(context.configPath));
         return *loaded;
     };
     for (auto registrar : m3::cli::registeredCommands()) registrar(app, context);

@@ -63,16 +63,17 @@ CatenaryEndpoint catenaryEndpoint(const CatenaryCable& cable, double horizontalN
 
 /// Forward problem: given L0 and the end points, find H and V. Damped 2x2 Newton that keeps
 /// H > 0, started from `warmStart` when it holds a usable state (finite H > 0, finite V; its
-/// status is ignored), else from the Peyrot-Goulois guess (with a stretch-based guess for
-/// taut cables). Infeasible when L0 * (1 + kCatenaryMaxStrain) cannot reach the chord.
+/// status is ignored), else - or when the warm start leads nowhere - from the Peyrot-Goulois
+/// guess (with a stretch-based guess for taut cables). Infeasible when L0 * (1 +
+/// kCatenaryMaxStrain) cannot reach the chord. `iterations` counts every Newton step taken.
 CatenarySolution solveCatenaryForward(const CatenaryCable& cable, double spanM, double riseM,
                                       double unstretchedLengthM,
                                       const CatenarySolution* warmStart = nullptr);
 
 /// Inverse problem: given H and the end points, find V and L0. Starts from the closed-form
 /// inextensible catenary and corrects for stretch by a 2x2 Newton in (V, L0). Infeasible when
-/// H exceeds kCatenaryMaxStrain * EA or the cable would hang absurdly slack (w*l/(2H) > 20,
-/// i.e. L0 more than ~1e8 times H/w).
+/// H exceeds kCatenaryMaxStrain * EA or the cable would hang absurdly slack (w*l/(2H) > 300,
+/// i.e. L0 more than ~1e130 times H/w, where sinh overflows).
 CatenarySolution solveCatenaryInverse(const CatenaryCable& cable, double spanM, double riseM,
                                       double horizontalN);
 

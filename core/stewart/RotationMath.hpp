@@ -12,7 +12,7 @@ inline Mat3 rotationFromEuler(double psi, double phi, double theta) {
     const double sb = std::sin(phi), cb = std::cos(phi);
     const double sc = std::sin(theta), cc = std::cos(theta);
     Mat3 r;
-    r << cb * cc, -cb * sc, sb,                                        //
+    r << cb * cc, -cb * sc, sb,                                     //
         sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb,  //
         -ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb;
     return r;

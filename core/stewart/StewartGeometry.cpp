@@ -85,9 +85,8 @@ void deriveStewartGeometry(StewartConfig& config) {
     const Transform home = poseToTransform(config.homePose);
     double sumBaseZ = 0.0;
     for (int i = 0; i < kLegCount; ++i) {
-        const Vec3 platformJoint =
-            home * onCircle(0.5 * config.platformJointCircleDiameterM, azimuths.platformRad[i],
-                            config.platformJointZM);
+        const Vec3 platformJoint = home * onCircle(0.5 * config.platformJointCircleDiameterM,
+                                                   azimuths.platformRad[i], config.platformJointZM);
         const Vec3 baseJointXY =
             onCircle(0.5 * config.baseJointCircleDiameterM, azimuths.baseRad[i], 0.0);
         const double spanSquared = (platformJoint - baseJointXY).head<2>().squaredNorm();

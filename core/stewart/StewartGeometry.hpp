@@ -18,9 +18,9 @@ namespace m3 {
 struct StewartGeometry {
     std::array<Vec3, kLegCount> baseJointsM{};      ///< base (universal) joints, base frame
     std::array<Vec3, kLegCount> platformJointsM{};  ///< platform (spherical) joints, platform frame
-    double legMinM = 0.0;  ///< joint to joint, fully retracted
-    double legMaxM = 0.0;  ///< joint to joint, fully extended
-    Vec6 homePose = Vec6::Zero();  ///< platform in the base frame at home (m, rad)
+    double legMinM = 0.0;                           ///< joint to joint, fully retracted
+    double legMaxM = 0.0;                           ///< joint to joint, fully extended
+    Vec6 homePose = Vec6::Zero();                   ///< platform in the base frame at home (m, rad)
     /// Unit leg directions (base joint -> platform joint) at home: in the base frame, for the
     /// base joint's cone, and in the platform frame, for the platform joint's cone.
     std::array<Vec3, kLegCount> homeLegDirectionsInBase{};

@@ -60,18 +60,46 @@ TargetReport WorkspaceStudy::evaluate(const FeedTarget& target, const double* se
     return report;
 }
 
-std::array<Vec3, kCableCount> AnchorLayout::anchors(double cabinDiameterM,
-                                                    double towerFirstAzimuthDeg) const {
-    const double sphereRadius = 0.5 * cabinDiameterM;
-    const std::array<double, kCableCount> offsetsDeg{0.0, offsetADeg, offsetBDeg,
-                                                     0.0, -offsetBDeg, -offsetADeg};
-    std::array<Vec3, kCableCount> result{};
+namespace {
+
+struct AnchorPoint {
+    double azimuthRad;
+    double zM;
+};
+
+std::array<AnchorPoint, kCableCount> anchorPoints(const AnchorLayout& layout) {
+    std::array<AnchorPoint, kCableCount> points{};
     for (int k = 0; k < kCableCount; ++k) {
-        const bool high = (k % 2 == 0) == evenCablesHigh;
-        const double z = high ? highZM : lowZM;
+        const double phi = degToRad(layout.towerFirstAzimuthDeg() + 60.0 * k);
+        const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+        if (layout.family == AnchorFamily::Mirror) {
+            const double offset = degToRad(layout.d2Deg) * std::sin(2 * phi) +
+                                  degToRad(layout.d3Deg) * std::sin(3 * phi);
+            points[k] = {phi + offset,
+                         layout.z0M + layout.z1M * std::cos(phi) + layout.z2M * std::cos(2 * phi)};
+        } else {
+            points[k] = {phi + sign * degToRad(layout.d3Deg), layout.z0M + sign * layout.z1M};
+        }
+    }
+    return points;
+}
+
+}  // namespace
+
+bool AnchorLayout::valid(double cabinDiameterM) const {
+    for (const AnchorPoint& p : anchorPoints(*this))
+        if (p.zM < 0.0 || p.zM > 0.45 * cabinDiameterM) return false;
+    return true;
+}
+
+std::array<Vec3, kCableCount> AnchorLayout::anchors(double cabinDiameterM) const {
+    const double sphereRadius = 0.5 * cabinDiameterM;
+    std::array<Vec3, kCableCount> result{};
+    const auto points = anchorPoints(*this);
+    for (int k = 0; k < kCableCount; ++k) {
+        const double z = points[k].zM;
         const double r = std::sqrt(std::max(0.0, sphereRadius * sphereRadius - z * z));
-        const double azimuth = degToRad(towerFirstAzimuthDeg + 60.0 * k + offsetsDeg[k]);
-        result[k] = Vec3(r * std::cos(azimuth), r * std::sin(azimuth), z);
+        result[k] = Vec3(r * std::cos(points[k].azimuthRad), r * std::sin(points[k].azimuthRad), z);
     }
     return result;
 }
@@ -87,10 +115,21 @@ std::vector<FeedTarget> defaultWorkspaceTargets(const ReflectorConfig& reflector
     return targets;
 }
 
+Config withLayout(const Config& base, const AnchorLayout& layout) {
+    Config config = base;
+    config.towers.firstAzimuthDeg = layout.towerFirstAzimuthDeg();
+    const double radius = 0.5 * config.towers.circleDiameterM;
+    for (int i = 0; i < kCableCount; ++i) {
+        const double a = degToRad(config.towers.firstAzimuthDeg + 60.0 * i);
+        config.towers.topsM[i] = Vec3(radius * std::cos(a), radius * std::sin(a), config.towers.heightM);
+    }
+    config.cabin.anchorsM = layout.anchors(config.cabin.diameterM);
+    return config;
+}
+
 LayoutScore scoreLayout(const Config& base, const AnchorLayout& layout,
                         const std::vector<FeedTarget>& targets) {
-    Config config = base;
-    config.cabin.anchorsM = layout.anchors(config.cabin.diameterM, config.towers.firstAzimuthDeg);
+    Config config = withLayout(base, layout);
     WorkspaceStudy study(config);
     LayoutScore score;
     score.layout = layout;

@@ -43,17 +43,32 @@ private:
     StewartGeometry stewart_;
 };
 
-/// Anchor layout family searched by `m3ctl workspace --search-anchors`: mirror-symmetric about
-/// the global XZ plane (towers at azimuth 60k deg from X), anchors on the cabin's hemisphere
-/// at two heights alternating cable by cable; cables 1 and 4 (k = 0, 3, on the mirror plane)
-/// meet the cabin radially, cables k = 1, 5 and k = 2, 4 are turned by -+offsetA and +-offsetB.
+/// Anchor layout families searched by `m3ctl workspace --search-anchors`. Anchors lie on the
+/// cabin's hemisphere; cable k leaves towards tower k (azimuth phi_k) and meets the cabin at
+/// azimuth phi_k + offset_k and height z_k. The six-fold radial coplanar layout is force-singular
+/// (DESIGN 3.2): the six rows of A need six independent patterns over k, and a radial layout
+/// gives the moment about the cabin axis none of its own.
+///  - Mirror: symmetric about the global XZ plane, which needs the towers off that plane
+///    (first tower at azimuth 30 deg; with a tower on the plane the mirror-symmetric poses are
+///    singular for theta = 0, since 4 symmetric unknowns then face 3 symmetric equations).
+///    z_k = z0 + z1 cos(phi_k) + z2 cos(2 phi_k), offset_k = d2 sin(2 phi_k) + d3 sin(3 phi_k).
+///  - Threefold: alternating heights z0 +- z1 and alternating offsets +-d3 (neighbouring cables
+///    in pairs, one high and one low); 120-degree symmetry, no mirror plane.
+enum class AnchorFamily { Mirror, Threefold };
+
 struct AnchorLayout {
-    double highZM = 0.3;
-    double lowZM = 0.05;
-    bool evenCablesHigh = true;
-    double offsetADeg = -20.0;  ///< cable k=1 at 60 + offsetA, cable k=5 at 300 - offsetA
-    double offsetBDeg = 20.0;   ///< cable k=2 at 120 + offsetB, cable k=4 at 240 - offsetB
-    std::array<Vec3, kCableCount> anchors(double cabinDiameterM, double towerFirstAzimuthDeg) const;
+    // Defaults: the layout the study chose for fast50m.yaml (see the comment there).
+    AnchorFamily family = AnchorFamily::Threefold;
+    double z0M = 0.3;
+    double z1M = 0.15;
+    double z2M = 0.0;
+    double d2Deg = 0.0;
+    double d3Deg = 30.0;
+    /// Tower azimuths the family assumes (first tower): 30 deg for Mirror, 0 for Threefold.
+    double towerFirstAzimuthDeg() const { return family == AnchorFamily::Mirror ? 30.0 : 0.0; }
+    std::array<Vec3, kCableCount> anchors(double cabinDiameterM) const;
+    /// False when an anchor would leave the hemisphere (z outside [0, 0.9 radius]).
+    bool valid(double cabinDiameterM) const;
 };
 
 struct LayoutScore {
@@ -68,6 +83,9 @@ struct LayoutScore {
 std::vector<FeedTarget> defaultWorkspaceTargets(const ReflectorConfig& reflector,
                                                 double zenithStepDeg, double azimuthStepDeg,
                                                 double pathSpacingM);
+
+/// The configuration with the layout's tower azimuths and anchors.
+Config withLayout(const Config& base, const AnchorLayout& layout);
 
 /// Scores one layout on the given targets (planner without warm start, exact statics).
 LayoutScore scoreLayout(const Config& base, const AnchorLayout& layout,

@@ -8,17 +8,17 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
     int exitCode = -1;
     std::string out;
     std::string err;
     nlohmann::json json() const { return nlohmann::json::parse(out); }
 };
 
-Run m3ctl(const std::string& args) {
+CliRun m3ctl(const std::string& args) {
     const std::string errFile = ::testing::TempDir() + "m3ctl_stderr.txt";
     const std::string command = std::string(M3CTL_PATH) + " " + args + " 2>" + errFile;
-    Run run;
+    CliRun run;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) return run;
     std::array<char, 4096> buffer{};
@@ -34,7 +34,7 @@ Run m3ctl(const std::string& args) {
 }
 
 TEST(M3ctl, HelpDocumentsEveryCommand) {
-    const Run run = m3ctl("--help");
+    const CliRun run = m3ctl("--help");
     EXPECT_EQ(run.exitCode, 0);
     for (const char* command : {"geometry", "catenary", "statics", "plan-theta", "stewart-ik",
                                 "stewart-fk", "feed-frame", "preadjust", "workspace"})
@@ -42,7 +42,7 @@ TEST(M3ctl, HelpDocumentsEveryCommand) {
 }
 
 TEST(M3ctl, PlanThetaContract) {
-    const Run run = m3ctl("plan-theta --target 0,0,14.6,0,0");
+    const CliRun run = m3ctl("plan-theta --target 0,0,14.6,0,0");
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const auto j = run.json();
     for (const char* key : {"theta_deg", "theta_bounds_deg", "spread_N", "cables", "iterations",
@@ -52,13 +52,13 @@ TEST(M3ctl, PlanThetaContract) {
     EXPECT_EQ(j["cables"].size(), 6u);
     // The zenith pose of a mirror-symmetric layout is symmetric: theta = 0 is optimal or the
     // optimum comes as a +-theta pair with equal spread.
-    const Run mirrored = m3ctl("plan-theta --target 0,0,14.6,0,0 --method enumerate");
+    const CliRun mirrored = m3ctl("plan-theta --target 0,0,14.6,0,0 --method enumerate");
     ASSERT_EQ(mirrored.exitCode, 0) << mirrored.err;
     EXPECT_LE(j["spread_N"].get<double>(), mirrored.json()["spread_N"].get<double>() + 0.1);
 }
 
 TEST(M3ctl, PlanThetaRefusesAnInfeasibleTargetWithAReason) {
-    const Run run = m3ctl("plan-theta --target 40,0,14,0,0");
+    const CliRun run = m3ctl("plan-theta --target 40,0,14,0,0");
     EXPECT_NE(run.exitCode, 0);
     const auto j = run.json();
     EXPECT_FALSE(j["feasible"].get<bool>());
@@ -68,7 +68,7 @@ TEST(M3ctl, PlanThetaRefusesAnInfeasibleTargetWithAReason) {
 TEST(M3ctl, BadNumbersNameTheArgument) {
     for (const char* args : {"plan-theta --target 0,0,nan,0,0", "plan-theta --target 0,0,14",
                              "plan-theta --target a,b,c,d,e"}) {
-        const Run run = m3ctl(args);
+        const CliRun run = m3ctl(args);
         EXPECT_EQ(run.exitCode, 2) << args;
         EXPECT_NE(run.err.find("--target"), std::string::npos) << args << ": " << run.err;
     }
@@ -80,7 +80,7 @@ TEST(M3ctl, MalformedConfigurationIsRefusedWithFileAndLine) {
     ASSERT_NE(f, nullptr);
     fputs("name: broken\ngravity_m_s2: [1, 2\n", f);
     fclose(f);
-    const Run run = m3ctl("--config " + path + " geometry");
+    const CliRun run = m3ctl("--config " + path + " geometry");
     EXPECT_NE(run.exitCode, 0);
     EXPECT_NE(run.err.find(path), std::string::npos) << run.err;
     EXPECT_TRUE(run.out.empty());

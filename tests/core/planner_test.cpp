@@ -50,16 +50,41 @@ TEST_F(ThetaPlannerTest, ResultIsALocalMinimumOfTheSpread) {
     }
 }
 
-TEST_F(ThetaPlannerTest, MirrorTargetGivesMirroredTheta) {
-    // The default layout is mirror-symmetric about the XZ plane: a target mirrored in y
-    // (psi -> -psi) must give theta -> -theta and the same tension spread.
+TEST_F(ThetaPlannerTest, ThreefoldSymmetryOfTheLayoutCarriesOverToTheta) {
+    // Towers and the default anchor layout repeat every 120 deg about the vertical axis (cable
+    // k+2 is cable k turned by 120 deg), so a level target turned by 120 deg must get the same
+    // theta and the same tensions, relabelled.
     ThetaPlanner planner(config, ThetaMethod::Nlopt);
+    const Vec3 p(3.0, 1.2, 14.7);
+    const Vec3 turned = Eigen::AngleAxisd(degToRad(120.0), Vec3::UnitZ()) * p;
     ThetaPlanOutput a;
     ThetaPlanOutput b;
-    ASSERT_EQ(planner.update(target(2.0, 2.5, 14.7, 4.0, 2.0), a), ThetaPlanStatus::Ok);
-    ASSERT_EQ(planner.update(target(2.0, -2.5, 14.7, -4.0, 2.0), b), ThetaPlanStatus::Ok);
-    EXPECT_NEAR(a.thetaRad, -b.thetaRad, degToRad(0.01));
+    ASSERT_EQ(planner.update(target(p.x(), p.y(), p.z()), a), ThetaPlanStatus::Ok);
+    ASSERT_EQ(planner.update(target(turned.x(), turned.y(), turned.z()), b), ThetaPlanStatus::Ok);
+    EXPECT_NEAR(a.thetaRad, b.thetaRad, degToRad(0.01));
     EXPECT_NEAR(a.spreadN, b.spreadN, 0.05);
+    for (int k = 0; k < kCableCount; ++k)
+        EXPECT_NEAR(a.statics.cables[k].tensionCabinN,
+                    b.statics.cables[(k + 2) % kCableCount].tensionCabinN, 0.05)
+            << "cable " << k;
+}
+
+TEST_F(ThetaPlannerTest, EvenTensionsAtTheZenithPose) {
+    // At the centre of the threefold layout the optimum makes all six tensions nearly equal:
+    // the spread must be a small fraction of the mean tension, far below theta = 0's.
+    ThetaPlanner planner(config, ThetaMethod::Nlopt);
+    ThetaPlanOutput out;
+    ASSERT_EQ(planner.update(target(0, 0, 14.6), out), ThetaPlanStatus::Ok);
+    StaticsResult level;
+    const double spreadAtZero = planner.penalisedSpread(target(0, 0, 14.6), 0.0, level);
+    double mean = 0.0;
+    for (const CableState& c : out.statics.cables) mean += c.tensionCabinN / kCableCount;
+    EXPECT_LT(out.spreadN, 0.05 * mean);
+    EXPECT_LT(out.spreadN, 0.5 * spreadAtZero);
+    // Vertical balance: the six upward pulls carry the suspended weight.
+    double up = 0.0;
+    for (const CableState& c : out.statics.cables) up += c.verticalCabinN;
+    EXPECT_NEAR(up, config.suspendedMassKg() * config.gravityMPerS2, 1e-6 * up);
 }
 
 TEST_F(ThetaPlannerTest, WarmStartStaysWithinTheContinuityBound) {

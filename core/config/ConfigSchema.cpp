@@ -1,0 +1,224 @@
+#include "core/config/ConfigSchema.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/config/NumberText.hpp"
+
+namespace m3::config_schema {
+
+bool Range::contains(double value) const {
+    const bool aboveLo = loBound == Bound::Inclusive ? value >= lo : value > lo;
+    const bool belowHi = hiBound == Bound::Inclusive ? value <= hi : value < hi;
+    return aboveLo && belowHi;
+}
+
+std::string Range::describe() const {
+    return std::string(loBound == Bound::Inclusive ? "≥ " : "> ") + formatNumber(lo) + " and " +
+           (hiBound == Bound::Inclusive ? "≤ " : "< ") + formatNumber(hi);
+}
+
+bool SectionSpec::required() const {
+    return std::any_of(fields.begin(), fields.end(),
+                       [](const FieldSpec& f) { return f.presence == Presence::Required; });
+}
+
+namespace {
+
+/// > 0 and ≤ hi: masses, lengths, rates.
+constexpr Range positiveUpTo(double hi) {
+    return {0.0, Bound::Exclusive, hi, Bound::Inclusive};
+}
+/// lo ≤ x ≤ hi.
+constexpr Range closed(double lo, double hi) {
+    return {lo, Bound::Inclusive, hi, Bound::Inclusive};
+}
+/// lo < x < hi.
+constexpr Range open(double lo, double hi) {
+    return {lo, Bound::Exclusive, hi, Bound::Exclusive};
+}
+
+// Bounds are physical sanity limits wide enough for the 50 m model and full-scale FAST alike;
+// they catch unit slips (mm for m, rad for deg) and sign errors, not design choices.
+constexpr Range kAzimuthDeg = closed(-360.0, 360.0);
+constexpr Range kCabinFrameM = closed(-100.0, 100.0);  // positions inside a cabin-sized body
+
+/// The degree value whose conversion back to radians gives exactly `rad`, shortest text first,
+/// so that configToYaml round-trips the home rotation bit for bit.
+double degreesForExactRadians(double rad) {
+    const double nearest = radToDeg(rad);
+    const auto exact = [rad](double deg) {
+        const double back = degToRad(deg);
+        return back == rad && std::signbit(back) == std::signbit(rad);
+    };
+    double best = nearest;
+    std::size_t bestLength = exact(nearest) ? formatNumber(nearest).size() : 0;
+    double candidate = nearest;
+    for (int step = 0; step < 8; ++step) candidate = std::nextafter(candidate, -HUGE_VAL);
+    for (int step = 0; step <= 16; ++step, candidate = std::nextafter(candidate, HUGE_VAL)) {
+        if (!exact(candidate)) continue;
+        const std::size_t length = formatNumber(candidate).size();
+        if (bestLength == 0 || length < bestLength) {
+            best = candidate;
+            bestLength = length;
+        }
+    }
+    return best;
+}
+
+#define M3_NUMBER(expr)                                                                        \
+    Access<double> {                                                                           \
+        [](const Config& c) { return c.expr; }, [](Config& c, const double& v) { c.expr = v; } \
+    }
+#define M3_VEC3(expr)                                    \
+    Access<Vec3> {                                       \
+        [](const Config& c) -> Vec3 { return c.expr; },  \
+            [](Config& c, const Vec3& v) { c.expr = v; } \
+    }
+
+std::vector<SectionSpec> buildSchema() {
+    using P = Presence;
+    return {
+        {"",
+         {
+             {"name",
+              Access<std::string>{[](const Config& c) { return c.name; },
+                                  [](Config& c, const std::string& v) { c.name = v; }},
+              {}},
+             // Earth's surface gravity lies between 9.76 and 9.84 m/s^2 everywhere.
+             {"gravity_m_s2", M3_NUMBER(gravityMPerS2), closed(9.7, 9.9), P::Optional},
+         }},
+        {"towers",
+         {
+             {"circle_diameter_m", M3_NUMBER(towers.circleDiameterM), positiveUpTo(5000.0)},
+             {"height_m", M3_NUMBER(towers.heightM), positiveUpTo(1000.0)},
+             {"first_azimuth_deg", M3_NUMBER(towers.firstAzimuthDeg), kAzimuthDeg},
+         }},
+        {"cable",
+         {
+             {"radius_m", M3_NUMBER(cable.radiusM), positiveUpTo(0.5)},
+             {"mass_per_length_kg_per_m", M3_NUMBER(cable.massPerLengthKgPerM),
+              positiveUpTo(100.0)},
+             {"axial_stiffness_N", M3_NUMBER(cable.axialStiffnessN), positiveUpTo(1e11)},
+             {"min_tension_N", M3_NUMBER(cable.minTensionN), positiveUpTo(1e8)},
+             {"max_tension_N", M3_NUMBER(cable.maxTensionN), positiveUpTo(1e8)},
+         }},
+        {"cabin",
+         {
+             {"diameter_m", M3_NUMBER(cabin.diameterM), positiveUpTo(100.0)},
+             {"mass_kg", M3_NUMBER(cabin.massKg), positiveUpTo(1e6)},
+             {"cog_m", M3_VEC3(cabin.cogM), kCabinFrameM},
+             {"anchors_m",
+              Access<Triples>{[](const Config& c) { return c.cabin.anchorsM; },
+                              [](Config& c, const Triples& v) { c.cabin.anchorsM = v; }},
+              kCabinFrameM},
+         }},
+        {"stewart",
+         {
+             {"total_mass_kg", M3_NUMBER(stewart.totalMassKg), positiveUpTo(1e6)},
+             {"moving_mass_kg", M3_NUMBER(stewart.movingMassKg), positiveUpTo(1e6)},
+             {"moving_inertia_kg_m2", M3_VEC3(stewart.movingInertiaKgM2), positiveUpTo(1e8)},
+             {"moving_cog_m", M3_VEC3(stewart.movingCogM), kCabinFrameM},
+             {"leg_mass_kg", M3_NUMBER(stewart.legMassKg), positiveUpTo(1e5)},
+             {"fixed_cog_m", M3_VEC3(stewart.fixedCogM), kCabinFrameM},
+             {"base_joint_circle_diameter_m", M3_NUMBER(stewart.baseJointCircleDiameterM),
+              positiveUpTo(100.0)},
+             {"platform_joint_circle_diameter_m", M3_NUMBER(stewart.platformJointCircleDiameterM),
+              positiveUpTo(100.0)},
+             // Pairs are 120 deg apart, so the joints of one pair must be closer than that.
+             {"base_pair_separation_deg", M3_NUMBER(stewart.basePairSeparationDeg),
+              open(0.0, 120.0)},
+             {"platform_pair_separation_deg", M3_NUMBER(stewart.platformPairSeparationDeg),
+              open(0.0, 120.0)},
+             {"base_pair_azimuth_deg", M3_NUMBER(stewart.basePairAzimuthDeg), kAzimuthDeg},
+             {"base_origin_in_cabin_m", M3_VEC3(stewart.baseOriginInCabinM), kCabinFrameM},
+             {"base_joint_z_m", M3_NUMBER(stewart.baseJointZM), kCabinFrameM},
+             {"platform_joint_z_m", M3_NUMBER(stewart.platformJointZM), kCabinFrameM},
+             {"actuator_basic_length_m", M3_NUMBER(stewart.actuatorBasicLengthM),
+              positiveUpTo(100.0)},
+             {"stroke_m", M3_NUMBER(stewart.strokeM), positiveUpTo(100.0)},
+             {"leg_min_m", M3_NUMBER(stewart.legMinM), positiveUpTo(300.0), P::Derived},
+             {"leg_max_m", M3_NUMBER(stewart.legMaxM), positiveUpTo(300.0), P::Derived},
+             {"home_position_m",
+              Access<Vec3>{[](const Config& c) -> Vec3 { return c.stewart.homePose.head<3>(); },
+                           [](Config& c, const Vec3& v) { c.stewart.homePose.head<3>() = v; }},
+              kCabinFrameM},
+             // X-Y-Z Euler angles (psi, phi, theta); within +-90 deg they are unambiguous.
+             {"home_rotation_deg",
+              Access<Vec3>{[](const Config& c) -> Vec3 {
+                               const Vec3 rad = c.stewart.homePose.tail<3>();
+                               return {degreesForExactRadians(rad.x()),
+                                       degreesForExactRadians(rad.y()),
+                                       degreesForExactRadians(rad.z())};
+                           },
+                           [](Config& c, const Vec3& deg) {
+                               c.stewart.homePose.tail<3>() =
+                                   Vec3(degToRad(deg.x()), degToRad(deg.y()), degToRad(deg.z()));
+                           }},
+              closed(-90.0, 90.0)},
+             {"task_sphere_radius_m", M3_NUMBER(stewart.taskSphereRadiusM), positiveUpTo(100.0)},
+             {"leg_max_speed_m_per_s", M3_NUMBER(stewart.legMaxSpeedMPerS), positiveUpTo(100.0)},
+             {"leg_max_accel_m_per_s2", M3_NUMBER(stewart.legMaxAccelMPerS2), positiveUpTo(1000.0)},
+             {"leg_max_force_N", M3_NUMBER(stewart.legMaxForceN), positiveUpTo(1e8)},
+             {"max_joint_angle_deg", M3_NUMBER(stewart.maxJointAngleDeg), open(0.0, 90.0)},
+             {"encoder_counts_per_m", M3_NUMBER(stewart.encoderCountsPerM), positiveUpTo(1e12)},
+             {"repeatability_m", M3_NUMBER(stewart.repeatabilityM), positiveUpTo(0.1)},
+         }},
+        {"winch",
+         {
+             {"drum_diameter_m", M3_NUMBER(winch.drumDiameterM), positiveUpTo(20.0)},
+             {"gear_ratio", M3_NUMBER(winch.gearRatio), positiveUpTo(1e5)},
+             {"encoder_pulses_per_rev", M3_NUMBER(winch.encoderPulsesPerRev), closed(1.0, 1e9),
+              P::Required, true},
+             {"max_motor_rpm", M3_NUMBER(winch.maxMotorRpm), positiveUpTo(1e5)},
+             {"rated_torque_Nm", M3_NUMBER(winch.ratedTorqueNm), positiveUpTo(1e7)},
+             {"rated_power_W", M3_NUMBER(winch.ratedPowerW), positiveUpTo(1e8)},
+             {"max_drum_turns", M3_NUMBER(winch.maxDrumTurns), positiveUpTo(1e4)},
+         }},
+        {"tracker",
+         {
+             {"rate_hz", M3_NUMBER(tracker.rateHz), positiveUpTo(1e5)},
+             {"position_accuracy_m", M3_NUMBER(tracker.positionAccuracyM), positiveUpTo(1.0)},
+             {"orientation_accuracy_arcsec", M3_NUMBER(tracker.orientationAccuracyArcsec),
+              positiveUpTo(3600.0)},
+         }},
+        {"reflector",
+         {
+             {"radius_m", M3_NUMBER(reflector.radiusM), positiveUpTo(1e4)},
+             {"focal_ratio", M3_NUMBER(reflector.focalRatio), open(0.0, 1.0)},
+             {"centre_m", M3_VEC3(reflector.centreM), closed(-1e4, 1e4)},
+             {"max_zenith_deg", M3_NUMBER(reflector.maxZenithDeg), open(0.0, 90.0)},
+             {"latitude_deg", M3_NUMBER(reflector.latitudeDeg), closed(-90.0, 90.0)},
+             {"longitude_deg", M3_NUMBER(reflector.longitudeDeg), closed(-180.0, 360.0)},
+             // Dead Sea shore to the highest observatories.
+             {"site_height_m", M3_NUMBER(reflector.siteHeightM), closed(-500.0, 6000.0)},
+         }},
+        {"planner",
+         {
+             {"theta_min_deg", M3_NUMBER(planner.thetaMinDeg), closed(-180.0, 180.0), P::Optional},
+             {"theta_max_deg", M3_NUMBER(planner.thetaMaxDeg), closed(-180.0, 180.0), P::Optional},
+             {"max_theta_step_deg", M3_NUMBER(planner.maxThetaStepDeg), positiveUpTo(360.0),
+              P::Optional},
+             {"scan_step_deg", M3_NUMBER(planner.scanStepDeg), positiveUpTo(360.0), P::Optional},
+             {"tolerance_deg", M3_NUMBER(planner.toleranceDeg), positiveUpTo(1.0), P::Optional},
+             {"enumeration_step_deg", M3_NUMBER(planner.enumerationStepDeg), positiveUpTo(10.0),
+              P::Optional},
+             {"max_condition_number", M3_NUMBER(planner.maxConditionNumber), closed(1.0, 1e16),
+              P::Optional},
+             {"cabin_tilt_fraction", M3_NUMBER(planner.cabinTiltFraction), closed(0.0, 1.0),
+              P::Optional},
+         }},
+    };
+}
+
+#undef M3_NUMBER
+#undef M3_VEC3
+
+}  // namespace
+
+const std::vector<SectionSpec>& configSchema() {
+    static const std::vector<SectionSpec> schema = buildSchema();
+    return schema;
+}
+
+}  // namespace m3::config_schema

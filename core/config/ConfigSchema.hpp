@@ -1,0 +1,61 @@
+#pragma once
+// The one table of configuration fields: YAML key (unit in the name), kind, allowed range,
+// whether it must be given, and how it maps onto Config. The loader reads by it and
+// configToYaml writes by it, so the two cannot drift apart.
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/config/Config.hpp"
+
+namespace m3::config_schema {
+
+enum class Bound { Inclusive, Exclusive };
+
+/// Closed, open or half-open interval of allowed values.
+struct Range {
+    double lo = 0.0;
+    Bound loBound = Bound::Inclusive;
+    double hi = 0.0;
+    Bound hiBound = Bound::Inclusive;
+
+    bool contains(double value) const;
+    /// e.g. "> 0 and ≤ 100".
+    std::string describe() const;
+};
+
+enum class Presence {
+    Required,  ///< must be in the file
+    Optional,  ///< may be left out; then the default of Config.hpp holds
+    Derived,   ///< may be left out; then the loader derives it from other fields
+};
+
+using Triples = std::array<Vec3, kCableCount>;
+
+/// Get/set pair mapping one YAML value onto Config (conversions such as deg -> rad live here).
+template <class T>
+struct Access {
+    T (*get)(const Config&);
+    void (*set)(Config&, const T&);
+};
+
+struct FieldSpec {
+    const char* key;
+    std::variant<Access<double>, Access<Vec3>, Access<Triples>, Access<std::string>> access;
+    Range range;  ///< of the number, or of every component; unused for text
+    Presence presence = Presence::Required;
+    bool wholeNumber = false;  ///< counts that must be integers
+};
+
+struct SectionSpec {
+    const char* key;  ///< "" for the top-level fields
+    std::vector<FieldSpec> fields;
+    /// Required unless all its fields may be left out.
+    bool required() const;
+};
+
+/// The top-level fields first (key ""), then the sections in file order.
+const std::vector<SectionSpec>& configSchema();
+
+}  // namespace m3::config_schema

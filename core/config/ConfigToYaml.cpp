@@ -1,0 +1,101 @@
+#include "core/config/ConfigToYaml.hpp"
+
+#include <type_traits>
+#include <variant>
+
+#include "core/config/ConfigSchema.hpp"
+#include "core/config/NumberText.hpp"
+
+namespace m3 {
+
+namespace {
+
+using namespace config_schema;
+
+// Built with += only: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string temporaries.
+std::string vec3Text(const Vec3& v) {
+    std::string out = "[";
+    out += formatNumber(v.x());
+    out += ", ";
+    out += formatNumber(v.y());
+    out += ", ";
+    out += formatNumber(v.z());
+    out += "]";
+    return out;
+}
+
+/// YAML double-quoted scalar; the loader refuses control characters, so only \ and " need care.
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    out += '"';
+    return out;
+}
+
+/// A comment must stay on its line.
+std::string oneLine(std::string text) {
+    for (char& c : text) {
+        if (c == '\n' || c == '\r') c = ' ';
+    }
+    return text;
+}
+
+std::string valueText(const FieldSpec& field, const Config& config, const std::string& indent) {
+    return std::visit(
+        [&](const auto& access) {
+            using T = std::decay_t<decltype(access.get(config))>;
+            const T value = access.get(config);
+            std::string out;
+            if constexpr (std::is_same_v<T, double>) {
+                out += ' ';
+                out += formatNumber(value);
+            } else if constexpr (std::is_same_v<T, Vec3>) {
+                out += ' ';
+                out += vec3Text(value);
+            } else if constexpr (std::is_same_v<T, Triples>) {
+                for (const Vec3& v : value) {
+                    out += '\n';
+                    out += indent;
+                    out += "  - ";
+                    out += vec3Text(v);
+                }
+            } else {
+                out += ' ';
+                out += quoted(value);
+            }
+            out += '\n';
+            return out;
+        },
+        field.access);
+}
+
+}  // namespace
+
+std::string configToYaml(const Config& config) {
+    std::string out = "# Machine configuration snapshot (configToYaml)";
+    if (!config.sourcePath.empty()) {
+        out += ", loaded from ";
+        out += oneLine(config.sourcePath);
+    }
+    out += ".\n# SI units unless the key names another; derived leg limits written out.\n";
+    for (const SectionSpec& section : configSchema()) {
+        const bool topLevel = section.key[0] == '\0';
+        const std::string indent = topLevel ? "" : "  ";
+        if (!topLevel) {
+            out += section.key;
+            out += ":\n";
+        }
+        for (const FieldSpec& field : section.fields) {
+            out += indent;
+            out += field.key;
+            out += ':';
+            out += valueText(field, config, indent);
+        }
+    }
+    return out;
+}
+
+}  // namespace m3

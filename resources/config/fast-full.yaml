@@ -1,0 +1,128 @@
+# Full-scale FAST: the second configuration.
+#
+# "published" = figures quoted in DESIGN.md §1 (FAST's published design); every other value is
+# marked "# estimate: ..." with how it was reached. The tower coordinates, cable size and
+# stiffness and the anchor points of FAST are not published: they are estimates throughout.
+#
+# Units, frames and the loader's rules are those of fast50m.yaml (see its header): every key
+# known, every field required except gravity_m_s2, planner.* and the derived
+# stewart.leg_min_m/leg_max_m; plain finite numbers within the allowed ranges.
+#
+# Geometry check behind the tower height: reflector centre of curvature C = (0, 0, 300) with
+# the dish bottom at ground level, focal sphere radius R - F = 0.534 x 300 = 160.2 m, so the
+# feed is at z = 139.8 m at zenith and at z = 300 - 160.2 cos 40° = 177.3 m (rim radius
+# 160.2 sin 40° = 103.0 m) at the 40° limit. The cabin frame sits 8.19 m above the feed (the
+# Stewart home, scaled) and the high anchors 3.9 m above that: about 189.4 m.
+
+name: fast-full
+gravity_m_s2: 9.80665  # standard gravity
+
+towers:
+  circle_diameter_m: 600.0  # published: six towers evenly on a 600 m circle
+  # estimate: "over 100 m" is published; 220 m keeps the highest anchor (~189.4 m, see the
+  # header) 30 m below the tower tops, i.e. a cable rise of ~0.16 over the ~190 m to the
+  # nearest tower, as in the 50 m model (2.3 m over 14 m).
+  height_m: 220.0
+  first_azimuth_deg: 0.0    # convention (DESIGN §2): global X towards tower 1
+
+cable:
+  radius_m: 0.023  # estimate: ~46 mm steel strand bundle
+  # estimate: 46 mm spiral strand, ~77 % metallic fill at 7850 kg/m^3 on pi r^2 = 1.66e-3 m^2.
+  mass_per_length_kg_per_m: 10.0
+  # estimate: same rule as the 50 m model, rope modulus 100 GPa on pi r^2.
+  axial_stiffness_N: 1.66e8
+  # estimate: nominal tension at zenith ~ 30 t x g / 6 / sin(rise angle ~13°) ~ 220 kN;
+  # T_min ~ a fifth of it, as in the 50 m model (200 N of ~1 kN).
+  min_tension_N: 40000.0
+  # estimate: ~4.5x nominal as in the 50 m model, about half the ~2 MN breaking load of a
+  # 46 mm spiral strand; the winch below holds 1.2 MN.
+  max_tension_N: 1.0e6
+
+cabin:
+  diameter_m: 13.0       # published: cabin about 13 m across
+  # published: cabin about 30 t with everything it carries; estimate: split as 23 t of cabin
+  # and A-B rotator plus 7 t of Stewart platform (the 50 m model's 24 % share).
+  mass_kg: 23000.0
+  cog_m: [0.0, 0.0, 0.637]  # estimate: the 50 m model's 0.049 m scaled 13x
+  # estimate: the 50 m model's layout (see fast50m.yaml) scaled 13x: hemisphere radius 6.5 m,
+  # neighbouring cables in pairs at azimuths 30, 150, 270 deg, z = 5.85 m (even) / 1.95 m (odd).
+  anchors_m:
+    - [2.453696, 1.416642, 5.850000]    # cable 0: azimuth 30 deg, high
+    - [5.369881, 3.100302, 1.950000]    # cable 1: azimuth 30 deg, low
+    - [-2.453696, 1.416642, 5.850000]    # cable 2: azimuth 150 deg, high
+    - [-5.369881, 3.100302, 1.950000]    # cable 3: azimuth 150 deg, low
+    - [-0.000000, -2.833284, 5.850000]    # cable 4: azimuth 270 deg, high
+    - [-0.000000, -6.200605, 1.950000]    # cable 5: azimuth 270 deg, low
+
+# estimate, the whole section: the 50 m model's platform with every length scaled 13x (the
+# cabin-size ratio), so the kinematics (angles, conditioning, mid-stroke home) carry over;
+# masses, forces and speeds chosen for a 7 t platform rather than scaled.
+stewart:
+  total_mass_kg: 7000.0                   # estimate: see cabin.mass_kg
+  moving_mass_kg: 2250.0                  # estimate: the 50 m model's share (12 / 37.3)
+  # estimate: the 50 m model's (0.3, 0.3, 0.5) scaled by mass x length^2 = 187.5 x 169.
+  moving_inertia_kg_m2: [9500.0, 9500.0, 15800.0]
+  moving_cog_m: [0.0, 0.0, -0.65]         # estimate: 13x
+  leg_mass_kg: 700.0                      # estimate: 6 legs + moving part within the 7 t
+  fixed_cog_m: [0.0, 0.0, -1.3]           # estimate: 13x
+  base_joint_circle_diameter_m: 9.36      # estimate: 13 x 0.72 m
+  platform_joint_circle_diameter_m: 3.64  # estimate: 13 x 0.28 m
+  base_pair_separation_deg: 33.0          # estimate: as the 50 m model (DESIGN §3.4)
+  platform_pair_separation_deg: 31.0      # estimate: as the 50 m model
+  base_pair_azimuth_deg: 0.0              # estimate: as the 50 m model
+  base_origin_in_cabin_m: [0.0, 0.0, 0.0] # estimate: as the 50 m model
+  base_joint_z_m: -2.125315               # estimate: 13 x the 50 m model's; home at mid-stroke
+  platform_joint_z_m: 0.0                 # estimate: as the 50 m model
+  actuator_basic_length_m: 1.8993         # estimate: 13 x 0.1461 m
+  stroke_m: 3.302                         # estimate: 13 x 0.254 m
+  # leg_min_m, leg_max_m: derived, 5.2013 m and 8.5033 m.
+  home_position_m: [0.0, 0.0, -8.19]      # estimate: 13 x 0.630 m below the cabin frame
+  home_rotation_deg: [0.0, 0.0, 0.0]      # as the 50 m model (DESIGN §3.4)
+  # estimate: 13 x 75 mm; far more than the ~100 mm the cable system alone holds (published).
+  task_sphere_radius_m: 0.975
+  # estimate: the platform undoes ~0.1 m cabin errors at wind-gust rates (~0.1 Hz):
+  # 2 pi x 0.1 Hz x 0.1 m ~ 0.06 m/s and 0.04 m/s^2, with margin; tracking is 11.7 mm/s.
+  leg_max_speed_m_per_s: 0.15
+  leg_max_accel_m_per_s2: 0.5
+  # estimate: ~15x the static share of the moving part per leg (2250 kg x g / 6 ~ 3.7 kN).
+  leg_max_force_N: 60000.0
+  max_joint_angle_deg: 40.0               # estimate: as the 50 m model
+  encoder_counts_per_m: 1638400           # estimate: as the 50 m model, 8192 counts per 5 mm
+  repeatability_m: 5.0e-5                 # estimate: 0.05 mm for actuators this size
+
+winch:
+  drum_diameter_m: 2.0          # estimate: ~43 rope diameters (D/d >= 40 for steel strand)
+  gear_ratio: 500.0             # estimate: with the torque below, 1.2 MN at the drum
+  encoder_pulses_per_rev: 2500  # estimate: as the 50 m model
+  max_motor_rpm: 1500.0         # estimate: 3 rpm at the drum, 0.31 m/s of cable
+  rated_torque_Nm: 2400.0       # estimate: 2400 N·m x 500 / 1.0 m = 1.2 MN >= max_tension_N
+  rated_power_W: 380000.0       # estimate: torque x speed, 2400 N·m x 157 rad/s
+  # estimate: cable lengths range ~195-405 m over the workspace, 210 m / (pi x 2 m) = 33
+  # turns; 50 with margin.
+  max_drum_turns: 50.0
+
+tracker:
+  rate_hz: 330.0                     # estimate: as the 50 m model's laser tracker
+  # estimate: a laser tracker at 150-300 m range, ~15 µm + 6 µm/m, about 1 mm.
+  position_accuracy_m: 1.0e-3
+  orientation_accuracy_arcsec: 10.0  # estimate: 6-DOF target at that range
+
+reflector:
+  radius_m: 300.0               # published: R = 300 m
+  focal_ratio: 0.466            # published: F ≈ 0.466 R (focal length ~140 m)
+  centre_m: [0.0, 0.0, 300.0]   # estimate: dish bottom at ground level, C at R above it
+  max_zenith_deg: 40.0          # published: zenith-angle limit
+  latitude_deg: 25.65305556     # published: FAST, 25°39′11″ N
+  longitude_deg: 106.85666667   # published: FAST, 106°51′24″ E
+  site_height_m: 1000.0         # estimate (Config.hpp): approximate elevation
+
+# Optional section: the defaults of Config.hpp, written out for the record.
+planner:
+  theta_min_deg: -30.0
+  theta_max_deg: 30.0
+  max_theta_step_deg: 2.0
+  scan_step_deg: 1.0
+  tolerance_deg: 1.0e-4
+  enumeration_step_deg: 0.01
+  max_condition_number: 1.0e4
+  cabin_tilt_fraction: 0.5

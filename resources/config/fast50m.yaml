@@ -1,0 +1,131 @@
+# FAST 50 m model: the paper's 1:10 field model of the feed support (the default configuration).
+#
+# Sources: "paper" = Duan, Qiu, Bao, Du 2014 (shared/reference), "DESIGN" = DESIGN.md §1–3;
+# "estimate" marks a value neither gives, with how it was reached.
+#
+# Units: SI (m, kg, N, s); a key whose value is not in SI names its unit (_deg, _arcsec, _rpm,
+# _hz). Frames (DESIGN §2): global frame on the axis of the tower circle at ground level, Z up,
+# X towards tower 1; cabin frame at the centre of the cabin's bottom face, Z along its axis.
+#
+# Rules of the loader (core/config/ConfigLoader.cpp, ranges in ConfigSchema.cpp):
+#  - Every key must be known: a misspelt key is refused with its line, not ignored.
+#  - Required: every field of every section below, except the following which may be left out:
+#      gravity_m_s2                    default 9.80665 (standard gravity)
+#      planner.*                       defaults of core/config/Config.hpp (whole section optional)
+#      stewart.leg_min_m, leg_max_m    derived together when both are left out:
+#                                      leg_min = actuator_basic_length + stroke,
+#                                      leg_max = leg_min + stroke
+#  - Each number has an allowed range (masses > 0, 0 < focal_ratio < 1, ...) and the file must
+#    be consistent: min_tension < max_tension ≤ what the winch holds, moving mass < total mass,
+#    anchors within the cabin, towers above and around the focal surface, theta_min < theta_max.
+#  - Numbers must be plain (no quotes), finite; lists have exactly the stated length.
+# Derived by the loader, never given: the tower tops (global frame), at azimuth
+# first_azimuth_deg + 60 i, radius circle_diameter_m / 2, height height_m.
+
+name: fast50m
+gravity_m_s2: 9.80665  # standard gravity
+
+towers:
+  circle_diameter_m: 50.0  # paper / DESIGN §1: six towers evenly on a 50 m circle
+  height_m: 21.0           # paper / DESIGN §1: cable exit points 21 m above ground
+  first_azimuth_deg: 0.0   # DESIGN §2: global X towards tower 1; towers every 60 deg CCW
+
+cable:
+  radius_m: 0.00521                # paper / DESIGN §1: multi-strand steel, radius 0.521 cm
+  mass_per_length_kg_per_m: 0.14   # paper / DESIGN §1
+  # estimate: rope modulus 100 GPa on the full section pi r^2 = 8.53e-5 m^2 gives 8.5e6 N;
+  # DESIGN §3.10 (stretch about 3 mm at 1 kN over 25 m) gives about 8.3e6 N.
+  axial_stiffness_N: 8.5e6
+  min_tension_N: 200.0     # estimate: slack margin, about a fifth of the ~1 kN nominal tension
+  # estimate: 23.8 N·m x 60 / 0.2 m = 7.1 kN at the drum, derated to 5 kN.
+  max_tension_N: 5000.0
+
+cabin:
+  diameter_m: 1.0            # paper / DESIGN §1: hemisphere 1.0 m across
+  mass_kg: 120.0             # paper / DESIGN §1
+  cog_m: [0.0, 0.0, 0.049]   # paper / DESIGN §1: 4.9 cm above the centre of the bottom face
+  # Where cable k (k = 0..5, tower at azimuth 60k deg) joins the cabin, cabin frame.
+  # Found by the workspace study `m3ctl workspace --search-anchors --zenith-step 20
+  # --azimuth-step 60 --path-spacing 1.0` (852 layouts x 24 targets: focal surface to 40 deg
+  # zenith at six azimuths, the paper's arc and line). Anchors on the 0.5 m hemisphere.
+  # Chosen: the "threefold" family, neighbouring cables in pairs meeting the cabin one above
+  # the other at azimuths 30, 150 and 270 deg, the even cable high (z = 0.45 m), the odd one
+  # low (z = 0.15 m): every target feasible, worst cond(A) 12.1. The best layout that is
+  # mirror-symmetric about the XZ plane (towers at 30 + 60k deg) reaches 20 of 24 targets,
+  # worst cond(A) 108; with a tower on the mirror plane every mirror-symmetric layout is
+  # singular at theta = 0 (four symmetric unknowns against three symmetric equations).
+  anchors_m:
+    - [0.188746, 0.108972, 0.450000]    # cable 0 (tower at 0 deg): azimuth 30 deg, high
+    - [0.413068, 0.238485, 0.150000]    # cable 1 (tower at 60 deg): azimuth 30 deg, low
+    - [-0.188746, 0.108972, 0.450000]    # cable 2 (tower at 120 deg): azimuth 150 deg, high
+    - [-0.413068, 0.238485, 0.150000]    # cable 3 (tower at 180 deg): azimuth 150 deg, low
+    - [-0.000000, -0.217945, 0.450000]    # cable 4 (tower at 240 deg): azimuth 270 deg, high
+    - [-0.000000, -0.476970, 0.150000]    # cable 5 (tower at 300 deg): azimuth 270 deg, low
+
+stewart:
+  total_mass_kg: 37.3                     # paper / DESIGN §1: whole platform, carried by the cabin
+  # estimate: of the 37.3 kg, six cylinders take 6 x 5.5 = 33 kg (paper); the rest is the
+  # feed platform with the feed (2.5 kg, a 280 mm plate) and the base frame (1.8 kg).
+  moving_mass_kg: 2.5
+  moving_inertia_kg_m2: [0.015, 0.015, 0.025]  # estimate: plate of 2.5 kg, 0.14 m radius
+  moving_cog_m: [0.0, 0.0, -0.02]         # estimate: platform frame, just below the joint plane
+  leg_mass_kg: 5.5                        # paper: TN-series cylinder, total mass 5.5 kg
+  # estimate: legs (their middle at about z = -0.40 m at home) and base frame (z = -0.16 m)
+  fixed_cog_m: [0.0, 0.0, -0.39]
+  base_joint_circle_diameter_m: 0.72      # paper / DESIGN §1: universal joints on 720 mm
+  platform_joint_circle_diameter_m: 0.28  # paper / DESIGN §1: spherical joints on 280 mm
+  base_pair_separation_deg: 33.0          # DESIGN §3.4 reading of the paper's 87 deg
+  platform_pair_separation_deg: 31.0      # paper / DESIGN §3.4
+  base_pair_azimuth_deg: 0.0              # estimate (Config.hpp): first base pair on base-frame X
+  base_origin_in_cabin_m: [0.0, 0.0, 0.0] # estimate (Config.hpp): base frame = cabin frame
+  # DESIGN §3.4: home at mid-stroke. Legs span 0.245355 m horizontally (joints 28 deg apart on
+  # the 0.36 m and 0.14 m radii), mid-stroke 0.5271 m, so 0.466514 m vertically: -0.630 + 0.466514.
+  base_joint_z_m: -0.163486
+  platform_joint_z_m: 0.0                 # estimate (Config.hpp): joints in the platform's plane
+  actuator_basic_length_m: 0.1461         # paper / DESIGN §1: basic length 146.1 mm
+  stroke_m: 0.254                         # paper / DESIGN §1: stroke 254 mm
+  # leg_min_m, leg_max_m: derived, 0.4001 m and 0.6541 m (joint to joint).
+  home_position_m: [0.0, 0.0, -0.630]     # paper / DESIGN §3.4: 630 mm below the cabin frame
+  home_rotation_deg: [0.0, 0.0, 0.0]      # DESIGN §3.4: the paper's 31 deg read as a frame offset
+  task_sphere_radius_m: 0.075             # paper / DESIGN §1: task space, sphere of 75 mm
+  leg_max_speed_m_per_s: 0.305            # paper / DESIGN §1
+  leg_max_accel_m_per_s2: 7.7             # paper / DESIGN §1
+  leg_max_force_N: 2670.0                 # paper / DESIGN §1
+  max_joint_angle_deg: 40.0               # estimate (Config.hpp): joint cone half-angle
+  encoder_counts_per_m: 1638400           # paper / DESIGN §1: 8192 counts per 5 mm
+  repeatability_m: 1.3e-5                 # paper / DESIGN §1: +-0.013 mm
+
+winch:
+  drum_diameter_m: 0.4         # paper / DESIGN §1
+  gear_ratio: 60.0             # paper / DESIGN §1: cycloidal reducer 1:60
+  encoder_pulses_per_rev: 2500 # paper / DESIGN §1
+  max_motor_rpm: 2000.0        # paper / DESIGN §1
+  rated_torque_Nm: 23.8        # paper / DESIGN §1
+  rated_power_W: 5000.0        # paper / DESIGN §1
+  max_drum_turns: 20.0         # paper / DESIGN §1: at most 20 turns (25 m of cable)
+
+tracker:
+  rate_hz: 330.0                    # paper / DESIGN §1
+  position_accuracy_m: 5.0e-6       # paper / DESIGN §1: 5 µm
+  orientation_accuracy_arcsec: 3.0  # paper / DESIGN §1: 3 arc-seconds
+
+reflector:
+  radius_m: 30.0                # FAST's R = 300 m scaled 1:10 (DESIGN §1)
+  focal_ratio: 0.466            # DESIGN §1: F = 0.466 R, focal sphere radius 16.02 m
+  centre_m: [0.0, 0.0, 30.0]    # estimate: dish bottom at ground level, centre of curvature R above
+  max_zenith_deg: 40.0          # DESIGN §1: zenith-angle limit
+  # FAST's site, 25°39′11″ N 106°51′24″ E, taken for the model too (only the sky enters here).
+  latitude_deg: 25.65305556
+  longitude_deg: 106.85666667
+  site_height_m: 1000.0         # estimate (Config.hpp): approximate elevation
+
+# Optional section: these are the defaults of Config.hpp, written out for the record.
+planner:
+  theta_min_deg: -30.0          # bracket the theta search never leaves
+  theta_max_deg: 30.0
+  max_theta_step_deg: 2.0       # continuity bound between consecutive via points
+  scan_step_deg: 1.0            # coarse scan that brackets the optimum
+  tolerance_deg: 1.0e-4         # NLopt x tolerance
+  enumeration_step_deg: 0.01    # the paper's baseline grid (DESIGN §3.3)
+  max_condition_number: 1.0e4   # cond(A) above this is refused as near-singular
+  cabin_tilt_fraction: 0.5      # share of the feed's tilt taken by the cabin
