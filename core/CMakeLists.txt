@@ -26,7 +26,8 @@ m3_core_feature(stewart DEPS m3_config)
 m3_core_feature(feed DEPS m3_config)
 m3_core_feature(preadjust DEPS m3_geometry)
 m3_core_feature(workspace DEPS m3_planner m3_stewart m3_feed)
+m3_core_feature(devices DEPS m3_config)
 
 add_library(core INTERFACE)
 target_link_libraries(core INTERFACE m3_geometry m3_config m3_catenary m3_statics m3_planner
-                                     m3_stewart m3_feed m3_preadjust m3_workspace)
+                                     m3_stewart m3_feed m3_preadjust m3_workspace m3_devices)

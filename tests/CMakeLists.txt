@@ -11,5 +11,15 @@ foreach(test_source ${core_tests})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 endforeach()
 
+# Driver and plant tests link the drivers as well.
+file(GLOB driver_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/drivers/*_test.cpp)
+foreach(test_source ${driver_tests})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE drivers GTest::gtest GTest::gtest_main m3_warnings)
+  target_compile_definitions(${test_name} PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS drivers)
+endforeach()
+
 add_subdirectory(app)
 add_subdirectory(bench)

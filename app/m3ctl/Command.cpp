@@ -35,7 +35,9 @@ double requireFinite(double value, const std::string& argName) {
     return value;
 }
 
-Json toJson(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json toJson(const Vec3& v) {
+    return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json toJson(const Vec6& v) {
     Json out = Json::array();
@@ -44,8 +46,8 @@ Json toJson(const Vec6& v) {
 }
 
 Json poseToJsonDeg(const Vec6& pose) {
-    return Json::array({pose[0], pose[1], pose[2], radToDeg(pose[3]), radToDeg(pose[4]),
-                        radToDeg(pose[5])});
+    return Json::array(
+        {pose[0], pose[1], pose[2], radToDeg(pose[3]), radToDeg(pose[4]), radToDeg(pose[5])});
 }
 
 Vec6 poseFromDeg(const std::vector<double>& v) {
@@ -61,9 +63,15 @@ std::vector<CommandRegistrar>& registry() {
 }
 }  // namespace
 
-void registerCommand(CommandRegistrar registrar) { registry().push_back(registrar); }
-const std::vector<CommandRegistrar>& registeredCommands() { return registry(); }
+void registerCommand(CommandRegistrar registrar) {
+    registry().push_back(registrar);
+}
+const std::vector<CommandRegistrar>& registeredCommands() {
+    return registry();
+}
 
-void printJson(const Json& json) { std::cout << json.dump(2) << '\n'; }
+void printJson(const Json& json) {
+    std::cout << json.dump(2) << '\n';
+}
 
 }  // namespace m3::cli

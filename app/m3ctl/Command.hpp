@@ -54,7 +54,7 @@ void printJson(const Json& json);
 }  // namespace m3::cli
 
 /// Registers a command at static-initialisation time: M3_COMMAND(addFoo) in the command's file.
-#define M3_COMMAND(fn)                                          \
-    namespace {                                                 \
+#define M3_COMMAND(fn)                                                  \
+    namespace {                                                         \
     const bool fn##Registered = (::m3::cli::registerCommand(fn), true); \
     }

@@ -39,9 +39,9 @@ void addDemoCommand(CLI::App& app, Context& context) {
         for (std::size_t i = 0; i < path.size(); ++i) {
             const auto start = std::chrono::steady_clock::now();
             const TargetReport r = study.evaluate(path[i], seeded ? &theta : nullptr);
-            timesUs.push_back(std::chrono::duration<double, std::micro>(
-                                  std::chrono::steady_clock::now() - start)
-                                  .count());
+            timesUs.push_back(
+                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                    .count());
             seeded = true;
             theta = degToRad(r.thetaDeg);
             if (!r.feasible) ++infeasible;
@@ -58,16 +58,17 @@ void addDemoCommand(CLI::App& app, Context& context) {
                                    {"spread_N", r.spreadN},
                                    {"leg_lengths_m", toJson(r.legLengthsM)}});
         }
-        printJson({{"configuration", config.name},
-                   {"path", "paper arc: 4 m radius, azimuth -45..45 deg at the zenith focal height"},
-                   {"via_points", path.size()},
-                   {"infeasible", infeasible},
-                   {"theta_deg", {{"min", thetaMin}, {"max", thetaMax}}},
-                   {"tension_N", {{"min", tensionMin}, {"max", tensionMax}}},
-                   {"spread_N_max", spreadMax},
-                   {"leg_margin_m_min", legMargin},
-                   {"plan_time_us_median", median(timesUs)},
-                   {"samples", samples}});
+        printJson(
+            {{"configuration", config.name},
+             {"path", "paper arc: 4 m radius, azimuth -45..45 deg at the zenith focal height"},
+             {"via_points", path.size()},
+             {"infeasible", infeasible},
+             {"theta_deg", {{"min", thetaMin}, {"max", thetaMax}}},
+             {"tension_N", {{"min", tensionMin}, {"max", tensionMax}}},
+             {"spread_N_max", spreadMax},
+             {"leg_margin_m_min", legMargin},
+             {"plan_time_us_median", median(timesUs)},
+             {"samples", samples}});
     });
 }
 

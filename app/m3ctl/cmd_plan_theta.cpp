@@ -36,7 +36,8 @@ void addPlanThetaCommand(CLI::App& app, Context& context) {
         ThetaPlanner planner(context.config(), method);
         ThetaPlanOutput out;
         const ThetaPlanStatus status = planner.update(input, out);
-        if (status == ThetaPlanStatus::InvalidInput) throw UsageError(std::string("--target: ") + out.reason);
+        if (status == ThetaPlanStatus::InvalidInput)
+            throw UsageError(std::string("--target: ") + out.reason);
         Json json{{"theta_deg", radToDeg(out.thetaRad)},
                   {"theta_bounds_deg", {radToDeg(out.boundsLoRad), radToDeg(out.boundsHiRad)}},
                   {"spread_N", out.spreadN},
@@ -50,7 +51,8 @@ void addPlanThetaCommand(CLI::App& app, Context& context) {
                   {"feasible", status == ThetaPlanStatus::Ok}};
         if (status != ThetaPlanStatus::Ok) json["reason"] = out.reason;
         printJson(json);
-        if (status != ThetaPlanStatus::Ok) throw RefusedError(std::string("target infeasible: ") + out.reason);
+        if (status != ThetaPlanStatus::Ok)
+            throw RefusedError(std::string("target infeasible: ") + out.reason);
     });
 }
 

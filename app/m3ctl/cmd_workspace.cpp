@@ -109,8 +109,8 @@ Json anchorSearch(const Config& config, const WorkspaceArgs& args) {
         if (layout.valid(config.cabin.diameterM))
             scores.push_back(scoreLayout(config, layout, targets));
     };
-    const std::vector<double> z0s{0.1, 0.2, 0.3};
-    const std::vector<double> z1s{-0.15, -0.1, -0.05, 0.05, 0.1, 0.15};
+    const std::vector<double> z0s{0.1, 0.2, 0.25, 0.3};
+    const std::vector<double> z1s{-0.2, -0.15, -0.1, -0.05, 0.05, 0.1, 0.15, 0.2};
     const std::vector<double> d3s{-30.0, -20.0, -10.0, 10.0, 20.0, 30.0};
     for (double z0 : z0s)
         for (double z1 : z1s)
@@ -159,7 +159,8 @@ void addWorkspaceCommand(CLI::App& app, Context& context) {
                   "search the mirror-symmetric anchor-layout family and rank the layouts");
     cmd->callback([args, &context] {
         const Config& config = context.config();
-        printJson(args->searchAnchors ? anchorSearch(config, *args) : feasibilityMap(config, *args));
+        printJson(args->searchAnchors ? anchorSearch(config, *args)
+                                      : feasibilityMap(config, *args));
     });
 }
 

@@ -98,7 +98,7 @@ struct PlannerConfig {
     double toleranceDeg = 1e-4;       ///< NLopt x tolerance
     double enumerationStepDeg = 0.01; ///< the paper's baseline grid
     double maxConditionNumber = 1e4;  ///< cond(A) above this is refused as near-singular
-    double cabinTiltFraction = 0.5;   ///< share of the feed's tilt taken by the cabin
+    double cabinTiltFraction = 0.35;   ///< share of the feed's tilt taken by the cabin
 };
 
 struct Config {

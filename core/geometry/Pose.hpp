@@ -10,8 +10,12 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Transform = Eigen::Isometry3d;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
+constexpr double degToRad(double deg) {
+    return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad) {
+    return rad * 180.0 / kPi;
+}
 
 /// R = Rx(psi) * Ry(phi) * Rz(theta): theta turns the body about its own z axis.
 Mat3 rotationXYZ(double psiRad, double phiRad, double thetaRad);

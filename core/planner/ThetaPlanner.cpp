@@ -13,24 +13,35 @@ namespace {
 // feasible theta beats an infeasible one nearby, smooth enough for the simplex to walk back.
 constexpr double kLimitPenaltyPerN = 10.0;
 constexpr double kNoSolution = 1e12;
+// The penalty starts this far inside [T_min, T_max]: where the most even tensions lie on a
+// limit, the optimiser ends within its x tolerance of the penalty's edge, on either side, and
+// the guard band keeps that point feasible.
+constexpr double kLimitGuardBandN = 0.5;
 
-bool finite(double v) { return std::isfinite(v); }
+bool finite(double v) {
+    return std::isfinite(v);
+}
 
 }  // namespace
 
 const char* toString(ThetaMethod method) {
     switch (method) {
-        case ThetaMethod::Nlopt: return "nlopt";
-        case ThetaMethod::Enumerate: return "enumerate";
+        case ThetaMethod::Nlopt:
+            return "nlopt";
+        case ThetaMethod::Enumerate:
+            return "enumerate";
     }
     return "?";
 }
 
 const char* toString(ThetaPlanStatus status) {
     switch (status) {
-        case ThetaPlanStatus::Ok: return "ok";
-        case ThetaPlanStatus::InvalidInput: return "invalid input";
-        case ThetaPlanStatus::Infeasible: return "infeasible";
+        case ThetaPlanStatus::Ok:
+            return "ok";
+        case ThetaPlanStatus::InvalidInput:
+            return "invalid input";
+        case ThetaPlanStatus::Infeasible:
+            return "infeasible";
     }
     return "?";
 }
@@ -54,13 +65,16 @@ double ThetaPlanner::penalisedSpread(const ThetaPlanInput& input, double thetaRa
     Vec6 pose;
     pose << input.positionM, input.psiRad, input.phiRad, thetaRad;
     result = statics_.solve(pose, input.load);
-    if (result.status != StaticsStatus::Ok || !(result.conditionNumber <= limits_.maxConditionNumber))
+    if (result.status != StaticsStatus::Ok ||
+        !(result.conditionNumber <= limits_.maxConditionNumber))
         return kNoSolution;
     double penalty = 0.0;
     for (const CableState& cable : result.cables) {
         const double t = cable.tensionCabinN;
-        if (t < minTensionN_) penalty += kLimitPenaltyPerN * (minTensionN_ - t);
-        if (t > maxTensionN_) penalty += kLimitPenaltyPerN * (t - maxTensionN_);
+        const double lo = minTensionN_ + kLimitGuardBandN;
+        const double hi = maxTensionN_ - kLimitGuardBandN;
+        if (t < lo) penalty += kLimitPenaltyPerN * (lo - t);
+        if (t > hi) penalty += kLimitPenaltyPerN * (t - hi);
     }
     return (result.maxTensionN - result.minTensionN) + penalty;
 }
@@ -73,7 +87,8 @@ double ThetaPlanner::nloptObjective(unsigned /*n*/, const double* x, double* /*g
 
 double ThetaPlanner::scan(Search& search, double loRad, double hiRad, double stepRad,
                           double& bestValue) {
-    const int points = std::max(1, static_cast<int>(std::floor((hiRad - loRad) / stepRad + 1e-9))) + 1;
+    const int points =
+        std::max(1, static_cast<int>(std::floor((hiRad - loRad) / stepRad + 1e-9))) + 1;
     double bestTheta = loRad;
     bestValue = std::numeric_limits<double>::infinity();
     for (int k = 0; k < points; ++k) {
@@ -172,11 +187,14 @@ ThetaPlanStatus ThetaPlanner::update(const ThetaPlanInput& input, ThetaPlanOutpu
         return finish(ThetaPlanStatus::Infeasible, toString(output.statics.status));
     output.spreadN = output.statics.maxTensionN - output.statics.minTensionN;
     if (!(output.statics.conditionNumber <= limits_.maxConditionNumber))
-        return finish(ThetaPlanStatus::Infeasible, "cable system near force singularity (cond(A) too large)");
+        return finish(ThetaPlanStatus::Infeasible,
+                      "cable system near force singularity (cond(A) too large)");
     if (output.statics.minTensionN < minTensionN_)
-        return finish(ThetaPlanStatus::Infeasible, "a cable tension is below T_min for every theta searched");
+        return finish(ThetaPlanStatus::Infeasible,
+                      "a cable tension is below T_min for every theta searched");
     if (output.statics.maxTensionN > maxTensionN_)
-        return finish(ThetaPlanStatus::Infeasible, "a cable tension is above T_max for every theta searched");
+        return finish(ThetaPlanStatus::Infeasible,
+                      "a cable tension is above T_max for every theta searched");
     return finish(ThetaPlanStatus::Ok, "");
 }
 

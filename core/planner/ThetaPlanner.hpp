@@ -43,7 +43,7 @@ struct ThetaPlanOutput {
 };
 
 class ThetaPlanner {
-public:
+  public:
     ThetaPlanner(const Config& config, ThetaMethod method);
 
     ThetaPlanStatus update(const ThetaPlanInput& input, ThetaPlanOutput& output);
@@ -55,7 +55,7 @@ public:
     /// for studies and tests. Returns +inf when the statics have no solution.
     double penalisedSpread(const ThetaPlanInput& input, double thetaRad, StaticsResult& result);
 
-private:
+  private:
     struct Search {
         const ThetaPlanInput* input;
         ThetaPlanner* planner;

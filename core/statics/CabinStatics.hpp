@@ -38,10 +38,13 @@ struct CableState {
 
 enum class StaticsStatus {
     Ok,
-    InvalidPose,      ///< non-finite pose or load, or an anchor directly below its tower top
-    Singular,         ///< cond(A) above kSingularConditionNumber: no unique tensions
-    NegativeTension,  ///< equilibrium needs some H_i <= 0 (a cable that pushes)
-    NoConvergence,    ///< the exact catenary Newton did not converge
+    InvalidPose,  ///< non-finite pose or load, or an anchor directly below its tower top
+    Singular,     ///< cond(A) above kSingularConditionNumber: no unique tensions
+    /// Equilibrium needs some H_i <= 0 (a cable that pushes), or none was found with every
+    /// cable taut because one hangs slack (H_i < w l_i). Cables then carry the parabolic
+    /// values (signed tensions) and L0 = 0.
+    NegativeTension,
+    NoConvergence,  ///< the exact catenary Newton did not converge
 };
 const char* toString(StaticsStatus status);
 

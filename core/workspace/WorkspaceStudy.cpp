@@ -10,7 +10,9 @@
 namespace m3 {
 
 WorkspaceStudy::WorkspaceStudy(const Config& config, ThetaMethod method)
-    : config_(config), planner_(config, method), stewart_(StewartGeometry::fromConfig(config.stewart)) {}
+    : config_(config),
+      planner_(config, method),
+      stewart_(StewartGeometry::fromConfig(config.stewart)) {}
 
 TargetReport WorkspaceStudy::evaluate(const FeedTarget& target, const double* seedThetaRad) {
     TargetReport report;
@@ -37,7 +39,8 @@ TargetReport WorkspaceStudy::evaluate(const FeedTarget& target, const double* se
     const Transform baseInCabin(Eigen::Translation3d(config_.stewart.baseOriginInCabinM));
     Transform feedPose = Transform::Identity();
     feedPose.translation() = target.positionM;
-    feedPose.linear() = feedRotation(cabinPose.linear(), target.positionM, config_.reflector.centreM);
+    feedPose.linear() =
+        feedRotation(cabinPose.linear(), target.positionM, config_.reflector.centreM);
     report.platformPoseLocal = platformPoseLocal(cabinPose, baseInCabin, feedPose);
     report.legLengthsM = inverseKinematics(stewart_, report.platformPoseLocal);
     report.legMarginM = std::numeric_limits<double>::infinity();
@@ -111,7 +114,8 @@ std::vector<FeedTarget> defaultWorkspaceTargets(const ReflectorConfig& reflector
     for (const FocalGridPoint& point : focalSurfaceGrid(reflector, zenithStepDeg, azimuthStepDeg))
         targets.push_back(point.target);
     for (const FeedTarget& t : sampleArc(reflector, ArcPath{}, pathSpacingM)) targets.push_back(t);
-    for (const FeedTarget& t : sampleLine(reflector, LinePath{}, pathSpacingM)) targets.push_back(t);
+    for (const FeedTarget& t : sampleLine(reflector, LinePath{}, pathSpacingM))
+        targets.push_back(t);
     return targets;
 }
 
@@ -121,7 +125,8 @@ Config withLayout(const Config& base, const AnchorLayout& layout) {
     const double radius = 0.5 * config.towers.circleDiameterM;
     for (int i = 0; i < kCableCount; ++i) {
         const double a = degToRad(config.towers.firstAzimuthDeg + 60.0 * i);
-        config.towers.topsM[i] = Vec3(radius * std::cos(a), radius * std::sin(a), config.towers.heightM);
+        config.towers.topsM[i] =
+            Vec3(radius * std::cos(a), radius * std::sin(a), config.towers.heightM);
     }
     config.cabin.anchorsM = layout.anchors(config.cabin.diameterM);
     return config;

@@ -29,7 +29,7 @@ struct TargetReport {
 };
 
 class WorkspaceStudy {
-public:
+  public:
     WorkspaceStudy(const Config& config, ThetaMethod method = ThetaMethod::Nlopt);
 
     /// Evaluate one target; `seedThetaRad` (if given) warm-starts the planner as along a path.
@@ -37,7 +37,7 @@ public:
 
     const Config& config() const { return config_; }
 
-private:
+  private:
     Config config_;
     ThetaPlanner planner_;
     StewartGeometry stewart_;
@@ -59,8 +59,8 @@ enum class AnchorFamily { Mirror, Threefold };
 struct AnchorLayout {
     // Defaults: the layout the study chose for fast50m.yaml (see the comment there).
     AnchorFamily family = AnchorFamily::Threefold;
-    double z0M = 0.3;
-    double z1M = 0.15;
+    double z0M = 0.25;
+    double z1M = 0.20;
     double z2M = 0.0;
     double d2Deg = 0.0;
     double d3Deg = 30.0;

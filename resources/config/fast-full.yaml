@@ -45,14 +45,14 @@ cabin:
   mass_kg: 23000.0
   cog_m: [0.0, 0.0, 0.637]  # estimate: the 50 m model's 0.049 m scaled 13x
   # estimate: the 50 m model's layout (see fast50m.yaml) scaled 13x: hemisphere radius 6.5 m,
-  # neighbouring cables in pairs at azimuths 30, 150, 270 deg, z = 5.85 m (even) / 1.95 m (odd).
+  # neighbouring cables in pairs at azimuths 30, 150, 270 deg, z = 5.85 m (even) / 0.65 m (odd).
   anchors_m:
-    - [2.453696, 1.416642, 5.850000]    # cable 0: azimuth 30 deg, high
-    - [5.369881, 3.100302, 1.950000]    # cable 1: azimuth 30 deg, low
-    - [-2.453696, 1.416642, 5.850000]    # cable 2: azimuth 150 deg, high
-    - [-5.369881, 3.100302, 1.950000]    # cable 3: azimuth 150 deg, low
-    - [-0.000000, -2.833284, 5.850000]    # cable 4: azimuth 270 deg, high
-    - [-0.000000, -6.200605, 1.950000]    # cable 5: azimuth 270 deg, low
+    - [2.453696, 1.416642, 5.850000]    # cable 0 (tower at 0 deg): azimuth 30 deg, high
+    - [5.600949, 3.233709, 0.650000]    # cable 1 (tower at 60 deg): azimuth 30 deg, low
+    - [-2.453696, 1.416642, 5.850000]    # cable 2 (tower at 120 deg): azimuth 150 deg, high
+    - [-5.600949, 3.233709, 0.650000]    # cable 3 (tower at 180 deg): azimuth 150 deg, low
+    - [0.000000, -2.833284, 5.850000]    # cable 4 (tower at 240 deg): azimuth 270 deg, high
+    - [0.000000, -6.467418, 0.650000]    # cable 5 (tower at 300 deg): azimuth 270 deg, low
 
 # estimate, the whole section: the 50 m model's platform with every length scaled 13x (the
 # cabin-size ratio), so the kinematics (angles, conditioning, mid-stroke home) carry over;
@@ -125,4 +125,4 @@ planner:
   tolerance_deg: 1.0e-4
   enumeration_step_deg: 0.01
   max_condition_number: 1.0e4
-  cabin_tilt_fraction: 0.5
+  cabin_tilt_fraction: 0.35  # FAST's published split (14 deg of 40), as in fast50m.yaml

@@ -47,20 +47,22 @@ cabin:
   # Where cable k (k = 0..5, tower at azimuth 60k deg) joins the cabin, cabin frame.
   # Found by the workspace study `m3ctl workspace --search-anchors --zenith-step 20
   # --azimuth-step 60 --path-spacing 1.0` (852 layouts x 24 targets: focal surface to 40 deg
-  # zenith at six azimuths, the paper's arc and line). Anchors on the 0.5 m hemisphere.
+  # zenith, the paper's arc and line). Anchors on the 0.5 m hemisphere.
   # Chosen: the "threefold" family, neighbouring cables in pairs meeting the cabin one above
   # the other at azimuths 30, 150 and 270 deg, the even cable high (z = 0.45 m), the odd one
-  # low (z = 0.15 m): every target feasible, worst cond(A) 12.1. The best layout that is
-  # mirror-symmetric about the XZ plane (towers at 30 + 60k deg) reaches 20 of 24 targets,
-  # worst cond(A) 108; with a tower on the mirror plane every mirror-symmetric layout is
-  # singular at theta = 0 (four symmetric unknowns against three symmetric equations).
+  # low (z = 0.05 m): with cabin_tilt_fraction 0.35 every target feasible (also on the finer
+  # 5 deg x 7.5 deg grid of tests/core/workspace_test.cpp), worst cond(A) about 8.5. The best
+  # layout mirror-symmetric about the XZ plane (towers at 30 + 60k deg) reaches only 74 of 108
+  # targets with worst cond(A) near 1000; with a tower on the mirror plane every
+  # mirror-symmetric layout is singular at theta = 0 (four symmetric unknowns against three
+  # symmetric equations).
   anchors_m:
     - [0.188746, 0.108972, 0.450000]    # cable 0 (tower at 0 deg): azimuth 30 deg, high
-    - [0.413068, 0.238485, 0.150000]    # cable 1 (tower at 60 deg): azimuth 30 deg, low
+    - [0.430842, 0.248747, 0.050000]    # cable 1 (tower at 60 deg): azimuth 30 deg, low
     - [-0.188746, 0.108972, 0.450000]    # cable 2 (tower at 120 deg): azimuth 150 deg, high
-    - [-0.413068, 0.238485, 0.150000]    # cable 3 (tower at 180 deg): azimuth 150 deg, low
-    - [-0.000000, -0.217945, 0.450000]    # cable 4 (tower at 240 deg): azimuth 270 deg, high
-    - [-0.000000, -0.476970, 0.150000]    # cable 5 (tower at 300 deg): azimuth 270 deg, low
+    - [-0.430842, 0.248747, 0.050000]    # cable 3 (tower at 180 deg): azimuth 150 deg, low
+    - [0.000000, -0.217945, 0.450000]    # cable 4 (tower at 240 deg): azimuth 270 deg, high
+    - [0.000000, -0.497494, 0.050000]    # cable 5 (tower at 300 deg): azimuth 270 deg, low
 
 stewart:
   total_mass_kg: 37.3                     # paper / DESIGN §1: whole platform, carried by the cabin
@@ -128,4 +130,8 @@ planner:
   tolerance_deg: 1.0e-4         # NLopt x tolerance
   enumeration_step_deg: 0.01    # the paper's baseline grid (DESIGN §3.3)
   max_condition_number: 1.0e4   # cond(A) above this is refused as near-singular
-  cabin_tilt_fraction: 0.5      # share of the feed's tilt taken by the cabin
+  # Share of the feed's tilt taken by the cabin; the platform takes the rest. 0.35 is FAST's
+  # published split (cable robot 0-14 deg, A-B rotator 0-26.4 deg at the 40 deg zenith limit).
+  # The workspace study found the whole focal surface feasible at 0.35 (at 0.5 the rim at
+  # 40 deg zenith needs tensions below T_min at some azimuths).
+  cabin_tilt_fraction: 0.35

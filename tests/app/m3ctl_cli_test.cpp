@@ -27,7 +27,8 @@ CliRun m3ctl(const std::string& args) {
     const int status = pclose(pipe);
     run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (FILE* f = fopen(errFile.c_str(), "r")) {
-        while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) run.err.append(buffer.data(), n);
+        while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0)
+            run.err.append(buffer.data(), n);
         fclose(f);
     }
     return run;

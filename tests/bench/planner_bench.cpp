@@ -54,7 +54,8 @@ void BM_ThetaNloptWarmAlongArc(benchmark::State& state) {
             seeded = false;
         }
     }
-    state.counters["evaluations"] = benchmark::Counter(evaluations, benchmark::Counter::kAvgIterations);
+    state.counters["evaluations"] =
+        benchmark::Counter(evaluations, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ThetaNloptWarmAlongArc)->Unit(benchmark::kMicrosecond);
 

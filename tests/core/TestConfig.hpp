@@ -10,7 +10,8 @@ inline Config fiftyMetreModel(const AnchorLayout& layout = AnchorLayout{}) {
     config.stewart.legMinM = config.stewart.actuatorBasicLengthM + config.stewart.strokeM;
     config.stewart.legMaxM = config.stewart.legMinM + config.stewart.strokeM;
     config.stewart.homePose << 0.0, 0.0, -0.630, 0.0, 0.0, 0.0;
-    config.stewart.baseJointZM = -0.630 + 0.4665142306084348;  // mid-stroke at home (see DESIGN 3.4)
+    config.stewart.baseJointZM =
+        -0.630 + 0.4665142306084348;  // mid-stroke at home (see DESIGN 3.4)
     return withLayout(config, layout);
 }
 

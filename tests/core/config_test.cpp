@@ -271,12 +271,12 @@ TEST(ShippedConfig, GivenLegLimitsOverrideTheDerivation) {
 
 TEST(ShippedConfig, Fast50mAnchorsFollowTheStudiedLayout) {
     // fast50m.yaml: neighbouring cables in pairs, one above the other at azimuths 30, 150 and
-    // 270 deg on the 1 m hemisphere, even cables at z = 0.45 m, odd ones at z = 0.15 m.
+    // 270 deg on the 1 m hemisphere, even cables at z = 0.45 m, odd ones at z = 0.05 m.
     const Config c = loadConfig(kFast50mPath);
     for (std::size_t k = 0; k < 6; ++k) {
         const Vec3& a = c.cabin.anchorsM[k];
         EXPECT_NEAR(a.norm(), 0.5, 1e-6) << "anchor " << k << " on the 1 m hemisphere";
-        EXPECT_EQ(a.z(), k % 2 == 0 ? 0.45 : 0.15);
+        EXPECT_EQ(a.z(), k % 2 == 0 ? 0.45 : 0.05);
         double azimuthDeg = radToDeg(std::atan2(a.y(), a.x()));
         if (azimuthDeg < -1e-9) azimuthDeg += 360.0;
         EXPECT_NEAR(azimuthDeg, 30.0 + 120.0 * static_cast<double>(k / 2), 1e-3) << k;  // 6 decimals

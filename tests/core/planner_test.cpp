@@ -19,15 +19,15 @@ ThetaPlanInput target(double x, double y, double z, double psiDeg = 0.0, double 
 }
 
 class ThetaPlannerTest : public ::testing::Test {
-protected:
+  protected:
     Config config = test::fiftyMetreModel();
 };
 
 TEST_F(ThetaPlannerTest, NloptMatchesEnumerationOnSeveralTargets) {
     ThetaPlanner nlopt(config, ThetaMethod::Nlopt);
     ThetaPlanner grid(config, ThetaMethod::Enumerate);
-    for (const ThetaPlanInput& in :
-         {target(0, 0, 14.6), target(4, 0, 14.6), target(2.8, 2.8, 14.6), target(-3, 1, 15.0, 3, -4)}) {
+    for (const ThetaPlanInput& in : {target(0, 0, 14.6), target(4, 0, 14.6), target(2.8, 2.8, 14.6),
+                                     target(-3, 1, 15.0, 3, -4)}) {
         ThetaPlanOutput a;
         ThetaPlanOutput b;
         ASSERT_EQ(nlopt.update(in, a), ThetaPlanStatus::Ok) << a.reason;

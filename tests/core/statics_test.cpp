@@ -294,6 +294,31 @@ TEST_F(Fixture, CabinAboveTheTowersNeedsNegativeTension) {
     }
 }
 
+// A pose where one cable hangs very slack: the parabola's V^c = H h/l - w s/2 cannot
+// describe it (it asks that cable to push), but on exact catenaries the cable holds with a
+// small H and its lowest point inside the span, pulling the cabin down.
+TEST_F(Fixture, SlackCableIsSolvedOnExactCatenaries) {
+    const Vec6 p = pose(-1.65, -10.16, 18.23, -0.9, -12.2, 8.7);
+    EXPECT_EQ(statics.solveParabolic(p).status, StaticsStatus::NegativeTension);
+    const StaticsResult r = statics.solve(p);
+    ASSERT_EQ(r.status, StaticsStatus::Ok);
+    EXPECT_FALSE(r.feasible);  // far below T_min
+    EXPECT_LT(r.forceResidualN, 1e-6 * weightN);
+    EXPECT_LT(wrenchResidual(config, p, r).norm(), 1e-6 * weightN);
+    const CatenaryCable cable{w, config.cable.axialStiffnessN};
+    int slack = 0;
+    for (const CableState& c : r.cables) {
+        EXPECT_GT(c.horizontalN, 0.0);
+        if (c.horizontalN < w * c.spanM && c.verticalCabinN < 0.0) ++slack;
+        const CatenarySolution f =
+            solveCatenaryForward(cable, c.spanM, c.riseM, c.unstretchedLengthM);
+        ASSERT_EQ(f.status, CatenaryStatus::Ok);
+        EXPECT_NEAR(f.horizontalN, c.horizontalN, 1e-6 * c.horizontalN);
+        EXPECT_NEAR(f.verticalBottomN, c.verticalCabinN, 1e-6 * std::abs(c.verticalCabinN));
+    }
+    EXPECT_GE(slack, 1);
+}
+
 TEST_F(Fixture, FeasibilityFollowsTheLimits) {
     const Vec6 p = poses[0];
     const StaticsResult ok = statics.solve(p);
