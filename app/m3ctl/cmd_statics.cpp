@@ -77,6 +77,7 @@ void addStaticsCommand(CLI::App& app, Context& context) {
                   {"feasible", r.feasible}};
         if (!r.feasible) json["reason"] = infeasibility(r, config);
         printJson(json);
+        if (!r.feasible) throw RefusedError("pose infeasible: " + json["reason"].get<std::string>());
     });
 }
 

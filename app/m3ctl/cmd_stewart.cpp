@@ -25,6 +25,10 @@ void addStewartIkCommand(CLI::App& app, Context& context) {
         printJson({{"legs_m", toJson(inverseKinematics(geometry, pose))},
                    {"within_limits", report.withinLimits},
                    {"violations", violations}});
+        if (!report.withinLimits)
+            throw RefusedError("pose outside the platform's limits" +
+                               (violations.empty() ? std::string()
+                                                   : ": " + violations.front().get<std::string>()));
     });
 }
 

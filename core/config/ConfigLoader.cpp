@@ -4,12 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <optional>
 #include <set>
-#include <sstream>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -17,6 +13,7 @@
 
 #include "core/config/ConfigSchema.hpp"
 #include "core/config/NumberText.hpp"
+#include "core/config/StrictYaml.hpp"
 
 namespace m3 {
 
@@ -43,50 +40,11 @@ ConfigError::ConfigError(std::string file, int line, std::string field, std::str
 namespace {
 
 using namespace config_schema;
-
-/// 1-based line of a node; yaml-cpp marks are 0-based and -1 for nodes without a position.
-int lineOf(const YAML::Node& node, int fallback) {
-    const YAML::Mark mark = node.Mark();
-    return mark.line >= 0 ? mark.line + 1 : fallback;
-}
-
-const char* typeName(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Null:
-            return "nothing";
-        case YAML::NodeType::Scalar:
-            return "a single value";
-        case YAML::NodeType::Sequence:
-            return "a list";
-        case YAML::NodeType::Map:
-            return "a map";
-        case YAML::NodeType::Undefined:
-            break;
-    }
-    return "nothing";
-}
-
-std::string joined(const std::vector<std::string>& words) {
-    std::string out;
-    for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
-    return out;
-}
-
-/// Levenshtein distance, for "did you mean" on unknown keys.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
+using strict_yaml::allowed;
+using strict_yaml::joined;
+using strict_yaml::lineOf;
+using strict_yaml::MapEntry;
+using strict_yaml::typeName;
 
 std::string allowedText(const FieldSpec& spec) {
     const std::string each = spec.range.describe();
@@ -98,62 +56,81 @@ std::string allowedText(const FieldSpec& spec) {
         case 2:
             return std::to_string(kCableCount) + " triples [x, y, z], each component " + each;
         default:
+            if (!spec.choices.empty()) return "one of " + joined(spec.choices);
             return "a non-empty name without control characters";
     }
 }
 
-std::string allowed(const std::string& what) {
-    return " (allowed: " + what + ")";
+/// "devices" of "devices.cable_drives", "" of "cable".
+std::string parentOf(const std::string& path) {
+    const std::size_t dot = path.rfind('.');
+    return dot == std::string::npos ? std::string() : path.substr(0, dot);
 }
 
-struct MapEntry {
-    std::string key;
-    int keyLine;
-    YAML::Node value;
+std::string lastKeyOf(const std::string& path) {
+    const std::size_t dot = path.rfind('.');
+    return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+/// The keys allowed in the map at `path` ("" the top level): its fields, then the next
+/// component of every section below it, in schema order, each once.
+std::vector<std::string> childKeys(const std::string& path) {
+    std::vector<std::string> keys;
+    const auto add = [&keys](const std::string& key) {
+        if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    };
+    for (const SectionSpec& section : configSchema()) {
+        const std::string key = section.key;
+        if (key == path && !section.opaque) {
+            for (const FieldSpec& field : section.fields) add(field.key);
+            continue;
+        }
+        const std::string prefix = path.empty() ? std::string() : path + ".";
+        if (key.empty() || key.size() <= prefix.size() || key.compare(0, prefix.size(), prefix) != 0)
+            continue;
+        const std::string rest = key.substr(prefix.size());
+        add(rest.substr(0, rest.find('.')));
+    }
+    return keys;
+}
+
+/// A map of the file that has been checked against its allowed keys.
+struct OpenMap {
+    int line;  ///< of its key (the first line for the top level)
+    std::vector<MapEntry> entries;
 };
 
 class Parser {
   public:
-    explicit Parser(std::string source) : source_(std::move(source)) {}
+    explicit Parser(std::string source) : reader_(std::move(source)) {}
 
     Config parse(const YAML::Node& root) {
         if (!root.IsMap()) {
             fail(lineOf(root, 0), "",
                  std::string("the top level is ") + typeName(root) +
-                     allowed("a map of sections: " + joined(rootKeys())));
+                     allowed("a map of sections: " + joined(childKeys(""))));
         }
-        const int rootLine = lineOf(root, 1);
-        const std::vector<MapEntry> rootEntries = entries(root, "", rootKeys());
+        maps_.emplace("", OpenMap{lineOf(root, 1), reader_.entries(root, "", childKeys(""))});
         Config config;  // defaults of Config.hpp stand for the optional fields left out
         for (const SectionSpec& section : configSchema()) {
-            if (section.key[0] == '\0') {
-                for (const FieldSpec& field : section.fields) {
-                    readField(rootEntries, rootLine, "", field, config);
-                }
-                continue;
-            }
-            const MapEntry* entry = find(rootEntries, section.key);
-            const std::vector<std::string> keys = fieldKeys(section);
-            if (entry == nullptr) {
+            const std::string key = section.key;
+            if (section.opaque) continue;  // another loader reads it (see SectionSpec::opaque)
+            const OpenMap* map = open(key);
+            if (map == nullptr) {
+                const int line = lineOfNearestOpen(key);
                 if (section.required()) {
-                    fail(rootLine, section.key,
-                         "required section is missing" + allowed("a map of " + joined(keys)));
+                    fail(line, key,
+                         "required section is missing" +
+                             allowed("a map of " + joined(childKeys(key))));
                 }
-                lines_[section.key] = rootLine;
+                lines_[key] = line;
                 for (const FieldSpec& field : section.fields) {
-                    lines_[std::string(section.key) + "." + field.key] = rootLine;
+                    lines_[strict_yaml::Reader::join(key, field.key)] = line;
                 }
                 continue;
             }
-            if (!entry->value.IsMap()) {
-                fail(entry->keyLine, section.key,
-                     std::string("expected a map of fields, got ") + typeName(entry->value) +
-                         allowed("a map of " + joined(keys)));
-            }
-            lines_[section.key] = entry->keyLine;
-            const std::vector<MapEntry> sectionEntries = entries(entry->value, section.key, keys);
             for (const FieldSpec& field : section.fields) {
-                readField(sectionEntries, entry->keyLine, section.key, field, config);
+                readField(map->entries, map->line, key, field, config);
             }
         }
         derive(config);
@@ -163,78 +140,42 @@ class Parser {
 
   private:
     [[noreturn]] void fail(int line, const std::string& field, const std::string& problem) const {
-        throw ConfigError(source_, line, field, problem);
+        reader_.fail(line, field, problem);
     }
 
-    static std::vector<std::string> rootKeys() {
-        std::vector<std::string> keys;
-        for (const SectionSpec& section : configSchema()) {
-            if (section.key[0] == '\0') {
-                for (const FieldSpec& field : section.fields) keys.emplace_back(field.key);
-            } else {
-                keys.emplace_back(section.key);
-            }
+    /// The checked map at `path`, or nullptr when the file leaves it (or a parent) out.
+    const OpenMap* open(const std::string& path) {
+        const auto known = maps_.find(path);
+        if (known != maps_.end()) return &known->second;
+        const OpenMap* parent = open(parentOf(path));
+        if (parent == nullptr) return nullptr;
+        const MapEntry* entry = strict_yaml::Reader::find(parent->entries, lastKeyOf(path));
+        if (entry == nullptr) return nullptr;
+        const std::vector<std::string> keys = childKeys(path);
+        if (!entry->value.IsMap()) {
+            fail(entry->keyLine, path,
+                 std::string("expected a map of fields, got ") + typeName(entry->value) +
+                     allowed("a map of " + joined(keys)));
         }
-        return keys;
+        lines_[path] = entry->keyLine;
+        const auto placed =
+            maps_.emplace(path, OpenMap{entry->keyLine, reader_.entries(entry->value, path, keys)});
+        return &placed.first->second;
     }
 
-    static std::vector<std::string> fieldKeys(const SectionSpec& section) {
-        std::vector<std::string> keys;
-        for (const FieldSpec& field : section.fields) keys.emplace_back(field.key);
-        return keys;
-    }
-
-    static std::string join(const std::string& section, const std::string& key) {
-        return section.empty() ? key : section + "." + key;
-    }
-
-    static const MapEntry* find(const std::vector<MapEntry>& list, const std::string& key) {
-        const auto it =
-            std::find_if(list.begin(), list.end(), [&](const MapEntry& e) { return e.key == key; });
-        return it == list.end() ? nullptr : &*it;
-    }
-
-    /// The map's entries, refusing unknown, duplicate and non-name keys (typos must not pass).
-    std::vector<MapEntry> entries(const YAML::Node& map, const std::string& path,
-                                  const std::vector<std::string>& allowedKeys) const {
-        std::vector<MapEntry> list;
-        for (auto it = map.begin(); it != map.end(); ++it) {
-            // Copies: the iterator's pair is a temporary proxy.
-            const YAML::Node keyNode = it->first;
-            const YAML::Node valueNode = it->second;
-            const int keyLine = lineOf(keyNode, lineOf(map, 0));
-            if (!keyNode.IsScalar()) {
-                fail(keyLine, path,
-                     std::string("a key is ") + typeName(keyNode) + allowed(joined(allowedKeys)));
-            }
-            const std::string& key = keyNode.Scalar();
-            const std::string field = join(path, key);
-            if (std::find(allowedKeys.begin(), allowedKeys.end(), key) == allowedKeys.end()) {
-                std::string hint;
-                std::size_t bestDistance = 3;  // suggest only near misses
-                for (const std::string& candidate : allowedKeys) {
-                    const std::size_t d = editDistance(key, candidate);
-                    if (d < bestDistance) {
-                        bestDistance = d;
-                        hint = "; did you mean '" + candidate + "'?";
-                    }
-                }
-                fail(keyLine, field, "unknown key" + hint + allowed(joined(allowedKeys)));
-            }
-            if (const MapEntry* first = find(list, key)) {
-                fail(keyLine, field,
-                     "duplicate key (first given on line " + std::to_string(first->keyLine) + ")" +
-                         allowed("each key once"));
-            }
-            list.push_back({key, keyLine, valueNode});
+    /// Line of the innermost map on the way to `path` that the file has.
+    int lineOfNearestOpen(const std::string& path) const {
+        for (std::string p = parentOf(path);; p = parentOf(p)) {
+            const auto it = maps_.find(p);
+            if (it != maps_.end()) return it->second.line;
+            if (p.empty()) return 0;
         }
-        return list;
     }
 
     void readField(const std::vector<MapEntry>& list, int parentLine, const std::string& section,
                    const FieldSpec& spec, Config& config) {
-        const std::string path = join(section, spec.key);
-        const MapEntry* entry = find(list, spec.key);
+        const std::string path = strict_yaml::Reader::join(section, spec.key);
+        const MapEntry* entry = strict_yaml::Reader::find(list, spec.key);
         if (entry == nullptr) {
             if (spec.presence == Presence::Required) {
                 fail(parentLine, path, "required field is missing" + allowed(allowedText(spec)));
@@ -253,8 +194,12 @@ class Parser {
                     access.set(config, readVec3(entry->value, entry->keyLine, path, spec));
                 } else if constexpr (std::is_same_v<T, Triples>) {
                     access.set(config, readTriples(entry->value, entry->keyLine, path, spec));
+                } else if (spec.choices.empty()) {
+                    access.set(config,
+                               reader_.text(entry->value, entry->keyLine, path, allowedText(spec)));
                 } else {
-                    access.set(config, readText(entry->value, entry->keyLine, path, spec));
+                    access.set(config,
+                               reader_.choice(entry->value, entry->keyLine, path, spec.choices));
                 }
             },
             spec.access);
@@ -262,30 +207,7 @@ class Parser {
 
     double readNumber(const YAML::Node& node, int line, const std::string& path,
                       const FieldSpec& spec) const {
-        const std::string allowedRange = allowed(allowedText(spec));
-        if (!node.IsScalar()) {
-            fail(line, path,
-                 std::string("expected a number, got ") + typeName(node) + allowedRange);
-        }
-        const std::string& text = node.Scalar();
-        // yaml-cpp tags quoted scalars "!": "21" is text, not a number, in a strict file.
-        const std::string& tag = node.Tag();
-        if (tag == "!") {
-            fail(line, path, "\"" + text + "\" is quoted text, expected a number" + allowedRange);
-        }
-        if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
-            fail(line, path, "tag " + tag + " is not a number" + allowedRange);
-        }
-        const std::optional<double> parsed = parseNumber(text);
-        if (!parsed) fail(line, path, "'" + text + "' is not a number" + allowedRange);
-        const double value = *parsed;
-        if (!std::isfinite(value))
-            fail(line, path, text + " is not a finite number" + allowedRange);
-        if (spec.wholeNumber && value != std::floor(value)) {
-            fail(line, path, text + " is not a whole number" + allowedRange);
-        }
-        if (!spec.range.contains(value)) fail(line, path, text + " is out of range" + allowedRange);
-        return value;
+        return reader_.number(node, line, path, spec.range, spec.wholeNumber, allowedText(spec));
     }
 
     Vec3 readVec3(const YAML::Node& node, int line, const std::string& path,
@@ -325,22 +247,6 @@ class Parser {
             out[k] = readVec3(node[k], elementLine, elementPath, triple);
         }
         return out;
-    }
-
-    std::string readText(const YAML::Node& node, int line, const std::string& path,
-                         const FieldSpec& spec) const {
-        if (!node.IsScalar() || node.Scalar().empty()) {
-            fail(line, path,
-                 std::string("expected a name, got ") +
-                     (node.IsScalar() ? "an empty text" : typeName(node)) +
-                     allowed(allowedText(spec)));
-        }
-        const std::string& text = node.Scalar();
-        if (std::any_of(text.begin(), text.end(),
-                        [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
-            fail(line, path, "contains control characters" + allowed(allowedText(spec)));
-        }
-        return text;
     }
 
     int lineOfField(const std::string& path) const {
@@ -453,9 +359,23 @@ class Parser {
         requireBelow(p.enumerationStepDeg, "planner.enumeration_step_deg", spanDeg, spanName, true);
         requireBelow(p.toleranceDeg, "planner.tolerance_deg", p.scanStepDeg,
                      "planner.scan_step_deg");
+
+        // Homing moves the legs; a setpoint stream must be given at least one update to arrive.
+        const StewartControllerConfig& controller = config.devices.stewartController;
+        requireBelow(controller.homingSpeedMPerS, "devices.stewart_controller.homing_speed_m_per_s",
+                     s.legMaxSpeedMPerS, "stewart.leg_max_speed_m_per_s", true);
+        const double updatePeriodS = 1.0 / controller.updateRateHz;
+        if (controller.streamTimeoutS < updatePeriodS) {
+            const std::string path = "devices.stewart_controller.stream_timeout_s";
+            fail(lineOfField(path), path,
+                 formatNumber(controller.streamTimeoutS) +
+                     " is shorter than one update, 1 / update_rate_hz = " +
+                     formatNumber(updatePeriodS) + allowed("≥ " + formatNumber(updatePeriodS)));
+        }
     }
 
-    std::string source_;
+    strict_yaml::Reader reader_;
+    std::map<std::string, OpenMap> maps_;  ///< checked maps by path ("" the top level)
     std::map<std::string, int> lines_;  ///< field path -> line of its key (parent's if absent)
     std::set<std::string> given_;       ///< field paths present in the file
 };
@@ -463,40 +383,14 @@ class Parser {
 }  // namespace
 
 Config loadConfigFromString(const std::string& yamlText, const std::string& sourceName) {
-    std::vector<YAML::Node> documents;
-    try {
-        documents = YAML::LoadAll(yamlText);
-    } catch (const YAML::Exception& e) {
-        throw ConfigError(sourceName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                          "YAML syntax error: " + e.msg);
-    }
-    if (documents.empty()) {
-        throw ConfigError(sourceName, 0, "",
-                          "contains no YAML document (allowed: a map of sections)");
-    }
-    if (documents.size() > 1) {
-        throw ConfigError(sourceName, lineOf(documents[1], 0), "",
-                          "holds more than one YAML document (allowed: exactly one)");
-    }
-    Config config = Parser(sourceName).parse(documents.front());
+    const YAML::Node document = strict_yaml::loadSingleDocument(yamlText, sourceName);
+    Config config = Parser(sourceName).parse(document);
     config.sourcePath = sourceName;
     return config;
 }
 
 Config loadConfig(const std::string& path) {
-    std::error_code error;
-    const std::filesystem::file_status status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) {
-        throw ConfigError(path, 0, "", "configuration file not found");
-    }
-    if (!std::filesystem::is_regular_file(status)) {
-        throw ConfigError(path, 0, "", "is not a regular file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ConfigError(path, 0, "", "configuration file cannot be opened for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return loadConfigFromString(text.str(), path);
+    return loadConfigFromString(strict_yaml::readConfigFile(path), path);
 }
 
 }  // namespace m3

@@ -19,6 +19,7 @@ std::string Range::describe() const {
 }
 
 bool SectionSpec::required() const {
+    if (opaque) return false;
     return std::any_of(fields.begin(), fields.end(),
                        [](const FieldSpec& f) { return f.presence == Presence::Required; });
 }
@@ -75,6 +76,33 @@ double degreesForExactRadians(double rad) {
         [](const Config& c) -> Vec3 { return c.expr; },  \
             [](Config& c, const Vec3& v) { c.expr = v; } \
     }
+
+#define M3_TEXT(expr)                                             \
+    Access<std::string> {                                         \
+        [](const Config& c) -> std::string { return c.expr; },    \
+            [](Config& c, const std::string& v) { c.expr = v; }   \
+    }
+#define M3_PORT(expr)                                                             \
+    Access<double> {                                                              \
+        [](const Config& c) { return static_cast<double>(c.expr); },              \
+            [](Config& c, const double& v) { c.expr = static_cast<int>(v); }      \
+    }
+#define M3_IMPLEMENTATION(expr)                                                       \
+    Access<std::string> {                                                             \
+        [](const Config& c) -> std::string { return implementationName(c.expr); },    \
+            [](Config& c, const std::string& v) { c.expr = implementationFromName(v); } \
+    }
+
+const std::vector<std::string> kImplementations{"simulator", "hardware"};
+
+std::string implementationName(DeviceImplementation implementation) {
+    return implementation == DeviceImplementation::Hardware ? "hardware" : "simulator";
+}
+
+/// The loader admits only the spellings of kImplementations.
+DeviceImplementation implementationFromName(const std::string& name) {
+    return name == "hardware" ? DeviceImplementation::Hardware : DeviceImplementation::Simulator;
+}
 
 std::vector<SectionSpec> buildSchema() {
     using P = Presence;
@@ -208,11 +236,61 @@ std::vector<SectionSpec> buildSchema() {
              {"cabin_tilt_fraction", M3_NUMBER(planner.cabinTiltFraction), closed(0.0, 1.0),
               P::Optional},
          }},
+        {"devices.cable_drives",
+         {
+             {"implementation", M3_IMPLEMENTATION(devices.cableDrives.implementation), {},
+              P::Optional, false, kImplementations},
+             // The card's own limit; the winch motor (2000 rpm) needs only 83.3 kHz.
+             {"channel_max_frequency_hz", M3_NUMBER(devices.cableDrives.channelMaxFrequencyHz),
+              positiveUpTo(1e8), P::Optional},
+             {"following_error_limit_pulses",
+              M3_NUMBER(devices.cableDrives.followingErrorLimitPulses), closed(1.0, 1e9),
+              P::Optional, true},
+             {"overload_factor", M3_NUMBER(devices.cableDrives.overloadFactor), closed(0.1, 10.0),
+              P::Optional},
+             {"overload_time_s", M3_NUMBER(devices.cableDrives.overloadTimeS), closed(0.0, 60.0),
+              P::Optional},
+         }},
+        {"devices.stewart_controller",
+         {
+             {"implementation", M3_IMPLEMENTATION(devices.stewartController.implementation), {},
+              P::Optional, false, kImplementations},
+             {"update_rate_hz", M3_NUMBER(devices.stewartController.updateRateHz),
+              closed(1.0, 1e5), P::Optional},
+             {"following_error_limit_m", M3_NUMBER(devices.stewartController.followingErrorLimitM),
+              positiveUpTo(1.0), P::Optional},
+             {"overload_factor", M3_NUMBER(devices.stewartController.overloadFactor),
+              closed(0.1, 10.0), P::Optional},
+             {"overload_time_s", M3_NUMBER(devices.stewartController.overloadTimeS),
+              closed(0.0, 60.0), P::Optional},
+             {"stream_timeout_s", M3_NUMBER(devices.stewartController.streamTimeoutS),
+              positiveUpTo(60.0), P::Optional},
+             {"homing_speed_m_per_s", M3_NUMBER(devices.stewartController.homingSpeedMPerS),
+              positiveUpTo(100.0), P::Optional},
+             {"address", M3_TEXT(devices.stewartController.address), {}, P::Optional},
+             {"port", M3_PORT(devices.stewartController.port), closed(1.0, 65535.0), P::Optional,
+              true},
+         }},
+        {"devices.pose_tracker",
+         {
+             {"implementation", M3_IMPLEMENTATION(devices.poseTracker.implementation), {},
+              P::Optional, false, kImplementations},
+             {"latency_s", M3_NUMBER(devices.poseTracker.latencyS), closed(0.0, 10.0),
+              P::Optional},
+             {"address", M3_TEXT(devices.poseTracker.address), {}, P::Optional},
+             {"port", M3_PORT(devices.poseTracker.port), closed(1.0, 65535.0), P::Optional, true},
+         }},
+        // Read by drivers/sim (SimSettingsLoader), never into Config.
+        {"devices.faults", {}, true},
+        {"plant", {}, true},
     };
 }
 
 #undef M3_NUMBER
 #undef M3_VEC3
+#undef M3_TEXT
+#undef M3_PORT
+#undef M3_IMPLEMENTATION
 
 }  // namespace
 

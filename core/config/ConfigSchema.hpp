@@ -46,16 +46,25 @@ struct FieldSpec {
     Range range;  ///< of the number, or of every component; unused for text
     Presence presence = Presence::Required;
     bool wholeNumber = false;  ///< counts that must be integers
+    /// For text: the only spellings allowed (empty: any name).
+    std::vector<std::string> choices = {};
 };
 
 struct SectionSpec {
-    const char* key;  ///< "" for the top-level fields
+    /// "" for the top-level fields; a dotted path for a section inside another map
+    /// ("devices.cable_drives" is the map cable_drives inside the map devices).
+    const char* key;
     std::vector<FieldSpec> fields;
-    /// Required unless all its fields may be left out.
+    /// Accepted in the file but not read into Config: another loader owns it (the simulated
+    /// world's "plant" and the simulators' fault schedule "devices.faults", which the
+    /// controller must never see). Its content is not checked here.
+    bool opaque = false;
+    /// Required unless all its fields may be left out (opaque sections never are).
     bool required() const;
 };
 
-/// The top-level fields first (key ""), then the sections in file order.
+/// The top-level fields first (key ""), then the sections in file order (the sections of one
+/// parent map next to each other).
 const std::vector<SectionSpec>& configSchema();
 
 }  // namespace m3::config_schema

@@ -1,7 +1,9 @@
 #include "core/config/ConfigToYaml.hpp"
 
+#include <string>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "core/config/ConfigSchema.hpp"
 #include "core/config/NumberText.hpp"
@@ -81,13 +83,27 @@ std::string configToYaml(const Config& config) {
         out += oneLine(config.sourcePath);
     }
     out += ".\n# SI units unless the key names another; derived leg limits written out.\n";
+    // Sections inside other maps ("devices.cable_drives") open their parents' headers first;
+    // opaque sections (the simulated world's) are not in Config and not written.
+    std::vector<std::string> open;  // the map path the previous section left open
     for (const SectionSpec& section : configSchema()) {
-        const bool topLevel = section.key[0] == '\0';
-        const std::string indent = topLevel ? "" : "  ";
-        if (!topLevel) {
-            out += section.key;
+        if (section.opaque) continue;
+        std::vector<std::string> path;
+        for (std::string rest = section.key; !rest.empty();) {
+            const std::size_t dot = rest.find('.');
+            path.push_back(rest.substr(0, dot));
+            rest = dot == std::string::npos ? std::string() : rest.substr(dot + 1);
+        }
+        std::size_t shared = 0;
+        while (shared < path.size() && shared < open.size() && path[shared] == open[shared])
+            ++shared;
+        for (std::size_t depth = shared; depth < path.size(); ++depth) {
+            out += std::string(2 * depth, ' ');
+            out += path[depth];
             out += ":\n";
         }
+        open = path;
+        const std::string indent(2 * path.size(), ' ');
         for (const FieldSpec& field : section.fields) {
             out += indent;
             out += field.key;

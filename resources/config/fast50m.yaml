@@ -15,12 +15,17 @@
 #      stewart.leg_min_m, leg_max_m    derived together when both are left out:
 #                                      leg_min = actuator_basic_length + stroke,
 #                                      leg_max = leg_min + stroke
+#      devices.*                       defaults of core/config/Config.hpp (whole section optional)
+#      plant.*                         defaults of drivers/sim/plant/PlantSettings.hpp
 #  - Each number has an allowed range (masses > 0, 0 < focal_ratio < 1, ...) and the file must
 #    be consistent: min_tension < max_tension ≤ what the winch holds, moving mass < total mass,
 #    anchors within the cabin, towers above and around the focal surface, theta_min < theta_max.
 #  - Numbers must be plain (no quotes), finite; lists have exactly the stated length.
 # Derived by the loader, never given: the tower tops (global frame), at azimuth
 # first_azimuth_deg + 60 i, radius circle_diameter_m / 2, height height_m.
+# The plant section and devices.faults describe the simulated world; the core's loader accepts
+# them without reading them (the controller never sees them), drivers/sim/SimSettingsLoader
+# reads them with the same rules.
 
 name: fast50m
 gravity_m_s2: 9.80665  # standard gravity
@@ -135,3 +140,87 @@ planner:
   # The workspace study found the whole focal surface feasible at 0.35 (at 0.5 the rim at
   # 40 deg zenith needs tensions below T_min at some azimuths).
   cabin_tilt_fraction: 0.35
+
+# Optional section: which implementation serves each device (simulator or hardware; the
+# simulators are the default) and the devices' own parameters. Defaults of Config.hpp.
+devices:
+  cable_drives:              # pulse distribution card + six Panasonic MHDA drives (paper)
+    implementation: simulator
+    # estimate: the paper's own card (EISA) is not specified; 500 kHz is common for pulse
+    # cards. The motor needs 2000 rpm x 2500 / 60 = 83.3 kHz at most.
+    channel_max_frequency_hz: 500000
+    # estimate: drive's position-deviation alarm, 5 motor turns = 105 mm of cable.
+    following_error_limit_pulses: 12500
+    overload_factor: 1.5     # estimate: alarm above 1.5 x 23.8 N·m (10.7 kN of cable) ...
+    overload_time_s: 0.5     # estimate: ... sustained for 0.5 s
+  stewart_controller:        # MEI/SynqNet network motion controller (paper)
+    implementation: simulator
+    update_rate_hz: 1000.0            # estimate: paper: "update rate user programmable"
+    following_error_limit_m: 0.002    # estimate: 150x the 0.013 mm repeatability
+    overload_factor: 1.0              # estimate: alarm above leg_max_force_N (2670 N) ...
+    overload_time_s: 0.1              # estimate: ... sustained for 0.1 s
+    stream_timeout_s: 0.05            # estimate: 50 missed updates: hold and flag
+    homing_speed_m_per_s: 0.02        # estimate: slow approach to the retracted end switch
+    address: "192.168.10.20"          # hardware only: placeholder
+    port: 5001                        # hardware only: placeholder
+  pose_tracker:              # API Tracker3 with 6-DOF target (paper); rate, accuracy: tracker:
+    implementation: simulator
+    latency_s: 0.004                  # estimate: "far smaller than 240 ms but not zero" (DESIGN)
+    address: "192.168.10.30"          # hardware only: placeholder
+    port: 700                         # hardware only: placeholder
+  # Optional: faults the simulators inject (drivers/sim/FaultInjection.hpp), e.g.
+  # faults:
+  #   - {device: pose_tracker, mode: beam_break, start_s: 30.0, duration_s: 2.0}
+  #   - {device: cable_drives, channel: 2, mode: stuck, start_s: 60.0}
+  # Modes: off, stuck, garbage (garbage: nan | out_of_range), wrong (bias, drift_per_s),
+  # delayed (delay_s), intermittent (drop_fraction), winch_fault, leg_overload (force_N),
+  # beam_break. channel: 0-5 or left out for all; duration_s left out: until cleared.
+  faults: []
+
+# The simulated world (drivers/sim): how the machine differs from the nominal model above,
+# wind, damping, the drives' servo loops, the time step and the tracker's true behaviour.
+# The controller never reads this section. Every field may be left out (defaults of
+# drivers/sim/plant/PlantSettings.hpp and drivers/sim/SimSettings.hpp).
+plant:
+  seed: 1          # draws the machine's differences (0: exactly the nominal machine)
+  errors:          # standard deviations (DESIGN §3.10 magnitudes)
+    cable_weight_sigma_fraction: 0.03
+    cable_stiffness_sigma_fraction: 0.05
+    tower_top_sigma_m: 0.01              # survey error, per axis
+    drum_radius_sigma_fraction: 0.001
+    cabin_mass_sigma_fraction: 0.02
+    cog_offset_sigma_m: 0.01
+    winch_zero_offset_sigma_m: 0.01      # cable length at encoder zero (homing error)
+    leg_zero_offset_sigma_m: 5.0e-5
+  wind:
+    mean_speed_m_per_s: 1.2              # paper: "about 1.2 m/s" during the 50 m experiment
+    towards_azimuth_deg: 0.0
+    turbulence_intensity: 0.15
+    integral_length_scale_m: 85.0        # estimate: IEC 61400-1 Kaimal at 15 m
+    air_density_kg_per_m3: 1.225
+    drag_coefficient: 1.0                # estimate: 0.7 N at 1.2 m/s on the 1 m hemisphere
+    drag_area_m2: 0.0                    # 0: pi r^2 of the cabin
+    centre_of_pressure_height_m: 0.212   # estimate: 4 r / (3 pi)
+  damping:
+    cable_chord_Ns_per_m: 150.0          # estimate: ~1 % of critical in the slowest mode
+    angular_Nms_per_rad: 2.0
+  winch_servo:
+    natural_frequency_hz: 8.0            # estimate: position loop of a drive on a big drum
+    damping_ratio: 0.8
+    peak_torque_factor: 3.0              # AC servos: peak 3x rated
+    inertia_at_motor_kg_m2: 0.012        # estimate: rotor + reducer + drum at the motor
+  leg_servo:
+    natural_frequency_hz: 30.0
+    damping_ratio: 0.7
+  timing:
+    step_s: 0.001
+    substeps: 2
+    reference_extrapolation_s: 0.05
+  tracker:         # the simulated laser tracker's true behaviour
+    position_noise_m: 5.0e-6             # paper / DESIGN §1 accuracy taken as 1 sigma per axis
+    orientation_noise_arcsec: 3.0        # paper / DESIGN §1, 1 sigma per axis
+    latency_s: 0.004                     # estimate: as devices.pose_tracker.latency_s
+    dropout_probability: 0.001           # estimate: one sample in a thousand lost
+    beam_break_rate_per_s: 0.0           # random beam breaks (none: inject them as faults)
+    beam_break_duration_s: 0.5
+    reacquire_s: 1.0                     # estimate: searching after the beam returns

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -16,7 +17,9 @@ struct CliRun {
 };
 
 CliRun m3ctl(const std::string& args) {
-    const std::string errFile = ::testing::TempDir() + "m3ctl_stderr.txt";
+    // ctest runs the tests in parallel: one stderr file per process.
+    const std::string errFile =
+        ::testing::TempDir() + "m3ctl_stderr_" + std::to_string(getpid()) + ".txt";
     const std::string command = std::string(M3CTL_PATH) + " " + args + " 2>" + errFile;
     CliRun run;
     FILE* pipe = popen(command.c_str(), "r");
@@ -66,6 +69,31 @@ TEST(M3ctl, PlanThetaRefusesAnInfeasibleTargetWithAReason) {
     EXPECT_FALSE(j["reason"].get<std::string>().empty());
 }
 
+TEST(M3ctl, StaticsAndStewartRefuseOutsideTheWorkspace) {
+    const CliRun statics = m3ctl("statics --pose 30,0,14.6,0,0,5");
+    EXPECT_EQ(statics.exitCode, 4);
+    EXPECT_FALSE(statics.json()["feasible"].get<bool>());
+    EXPECT_NE(statics.err.find("infeasible"), std::string::npos) << statics.err;
+    const CliRun inside = m3ctl("stewart-ik --pose 0.01,0,-0.63,2,0,0");
+    EXPECT_EQ(inside.exitCode, 0) << inside.err;
+    EXPECT_TRUE(inside.json()["within_limits"].get<bool>());
+    const CliRun outside = m3ctl("stewart-ik --pose 0,0,-0.5,0,0,0");  // 130 mm from home
+    EXPECT_EQ(outside.exitCode, 4);
+    EXPECT_FALSE(outside.json()["within_limits"].get<bool>());
+    EXPECT_NE(outside.err.find("task sphere"), std::string::npos) << outside.err;
+}
+
+TEST(M3ctl, CatenaryRefusesACableThatCannotReach) {
+    const CliRun run = m3ctl("catenary --span 25 --rise 7 --length 10 --ea 8.5e6 --weight 1.373");
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.err.find("--length"), std::string::npos) << run.err;
+    const CliRun ok = m3ctl("catenary --span 25 --rise 7 --length 26.5 --ea 8.5e6 --weight 1.373");
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    const auto j = ok.json();
+    // Invariant of the elastic catenary: V_top - V_bottom = w L0.
+    EXPECT_NEAR(j["V_top_N"].get<double>() - j["V_bottom_N"].get<double>(), 1.373 * 26.5, 1e-6);
+}
+
 TEST(M3ctl, BadNumbersNameTheArgument) {
     for (const char* args : {"plan-theta --target 0,0,nan,0,0", "plan-theta --target 0,0,14",
                              "plan-theta --target a,b,c,d,e"}) {
@@ -76,7 +104,7 @@ TEST(M3ctl, BadNumbersNameTheArgument) {
 }
 
 TEST(M3ctl, MalformedConfigurationIsRefusedWithFileAndLine) {
-    const std::string path = ::testing::TempDir() + "broken.yaml";
+    const std::string path = ::testing::TempDir() + "broken_" + std::to_string(getpid()) + ".yaml";
     FILE* f = fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);
     fputs("name: broken\ngravity_m_s2: [1, 2\n", f);

@@ -366,6 +366,9 @@ std::vector<FieldLine> fieldLines(const std::string& text) {
         }
         if (l.rfind("  ", 0) != 0 || l[2] == ' ' || l[2] == '#' || colon == std::string::npos)
             continue;
+        // Maps inside maps (devices) and the simulated world's section (plant, not read by the
+        // core) have their own tests (DeviceConfig, PlantSection below).
+        if (section == "devices" || section == "plant") continue;
         std::string value = l.substr(colon + 1);
         value = value.substr(0, value.find('#'));
         value.erase(0, value.find_first_not_of(' '));
