@@ -8,46 +8,14 @@
 
 #include "core/statics/CabinStatics.hpp"
 #include "core/statics/MacroForwardKinematics.hpp"
+#include "tests/core/MirrorTestLayout.hpp"
 
 namespace m3 {
 namespace {
 
-// Same layout as statics_test: towers on a 50 m circle, 21 m high, at 60k deg; anchors on the
-// 1 m hemisphere at z = 0.30 m (k even) / 0.05 m (k odd), azimuth 60k deg + {0,-20,20,0,-20,20}.
-Config testConfig() {
-    Config config;
-    const double offsetDeg[kCableCount] = {0.0, -20.0, 20.0, 0.0, -20.0, 20.0};
-    for (int k = 0; k < kCableCount; ++k) {
-        const double towerAz = degToRad(60.0 * k);
-        config.towers.topsM[k] = Vec3(25.0 * std::cos(towerAz), 25.0 * std::sin(towerAz), 21.0);
-        const double z = k % 2 == 0 ? 0.30 : 0.05;
-        const double r = std::sqrt(0.25 - z * z);
-        const double az = degToRad(60.0 * k + offsetDeg[k]);
-        config.cabin.anchorsM[k] = Vec3(r * std::cos(az), r * std::sin(az), z);
-    }
-    return config;
-}
-
-Vec6 pose(double x, double y, double z, double psiDeg, double phiDeg, double thetaDeg) {
-    Vec6 p;
-    p << x, y, z, degToRad(psiDeg), degToRad(phiDeg), degToRad(thetaDeg);
-    return p;
-}
-
-// The theta (0.02 deg grid) with the largest smallest tension: a pose the cables can hold.
-Vec6 evenestPose(const CabinStatics& statics, double x, double y, double z, double psiDeg,
-                 double phiDeg) {
-    double bestTheta = 0.0;
-    double best = -std::numeric_limits<double>::infinity();
-    for (double t = -30.0; t <= 30.0; t += 0.02) {
-        const StaticsResult r = statics.solveParabolic(pose(x, y, z, psiDeg, phiDeg, t));
-        if (r.status != StaticsStatus::Singular && r.minTensionN > best) {
-            best = r.minTensionN;
-            bestTheta = t;
-        }
-    }
-    return pose(x, y, z, psiDeg, phiDeg, bestTheta);
-}
+using test::evenestPose;
+using test::pose;
+using test::testConfig;
 
 std::array<double, kCableCount> lengthsOf(const StaticsResult& r) {
     std::array<double, kCableCount> lengths{};

@@ -8,32 +8,7 @@
 
 #include "core/stewart/StewartDynamics.hpp"
 
-// Counts heap allocations so that the hot-path functions can be shown not to allocate.
-// (GCC cannot see that the replaced new and delete pair malloc with free.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::size_t gAllocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++gAllocations;
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    return operator new(size);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
+#include "tests/core/AllocationCounter.hpp"
 
 namespace m3 {
 namespace {
