@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev liberfa-dev libsqlite3-dev
   qt6-base-dev qt6-3d-dev qt6-charts-dev libqt6opengl6-dev libgl1-mesa-dri
-  xvfb xauth
+  xvfb xauth fonts-dejavu-core
 )
 
 install_missing() {

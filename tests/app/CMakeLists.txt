@@ -6,3 +6,8 @@ target_compile_definitions(m3ctl_cli_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ct
 add_dependencies(m3ctl_cli_test m3ctl)
 gtest_discover_tests(m3ctl_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(png_plot_test png_plot_test.cpp)
+target_link_libraries(png_plot_test PRIVATE m3_plots GTest::gtest GTest::gtest_main m3_warnings)
+gtest_discover_tests(png_plot_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
+                     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
