@@ -2,6 +2,8 @@
 # Each feature folder is its own small library so that it builds and tests on its own; `core`
 # is the one target the rest of the project links.
 
+find_package(SQLite3 REQUIRED)
+
 function(m3_core_feature name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -27,7 +29,11 @@ m3_core_feature(feed DEPS m3_config)
 m3_core_feature(preadjust DEPS m3_geometry)
 m3_core_feature(workspace DEPS m3_planner m3_stewart m3_feed)
 m3_core_feature(devices DEPS m3_config)
+m3_core_feature(trajectory DEPS m3_workspace m3_feed m3_planner)
+m3_core_feature(runtime DEPS m3_trajectory m3_devices m3_stewart m3_preadjust)
+m3_core_feature(records DEPS m3_config SQLite::SQLite3)
 
 add_library(core INTERFACE)
 target_link_libraries(core INTERFACE m3_geometry m3_config m3_catenary m3_statics m3_planner
-                                     m3_stewart m3_feed m3_preadjust m3_workspace m3_devices)
+                                     m3_stewart m3_feed m3_preadjust m3_workspace m3_devices
+                                     m3_trajectory m3_runtime m3_records)

@@ -34,7 +34,7 @@ YAML::Node loadSingleDocument(const std::string& yamlText, const std::string& so
 std::string readConfigFile(const std::string& path);
 
 class Reader {
-public:
+  public:
     explicit Reader(std::string source) : source_(std::move(source)) {}
     const std::string& source() const { return source_; }
 
@@ -60,7 +60,7 @@ public:
         return section.empty() ? key : section + "." + key;
     }
 
-private:
+  private:
     std::string source_;
 };
 

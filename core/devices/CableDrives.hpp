@@ -44,7 +44,7 @@ struct CableDrivesFeedback {
 };
 
 class CableDrives : public Device {
-public:
+  public:
     /// Active only. Refused as a whole (nothing emitted) when any order is out of limits:
     /// frequency not finite, <= 0 with pulses, or above the channel's maximum.
     virtual Result command(const PulseCommand& command) = 0;

@@ -55,7 +55,7 @@ struct DeviceStatus {
 ///                 refused while the cause of the error persists
 /// Every other transition is refused (ResultCode::Refused) with the reason.
 class Device {
-public:
+  public:
     virtual ~Device() = default;
     virtual Result configure() = 0;
     virtual Result activate() = 0;

@@ -16,7 +16,7 @@
 namespace m3::devices {
 
 class CableUnits {
-public:
+  public:
     explicit CableUnits(const WinchConfig& winch);
 
     double pulsesPerMetre() const { return pulsesPerMetre_; }
@@ -38,7 +38,7 @@ public:
     double motorRadFromMetres(double lengthM) const;
     double metresFromMotorRad(double motorRad) const;
 
-private:
+  private:
     double pulsesPerMetre_;
     double motorRadPerPulse_;
 };
@@ -47,7 +47,7 @@ private:
 /// remainder so that the pulses issued never differ from the sum of the requests by more
 /// than half a pulse, however many commands there are.
 class PulseQuantiser {
-public:
+  public:
     explicit PulseQuantiser(const CableUnits& units) : pulsesPerMetre_(units.pulsesPerMetre()) {}
 
     /// Pulses to command for this increment (m); the rest is kept for the next call.
@@ -58,14 +58,14 @@ public:
     std::int64_t issuedPulses() const { return issuedPulses_; }
     void reset();
 
-private:
+  private:
     double pulsesPerMetre_;
     double remainderPulses_ = 0.0;
     std::int64_t issuedPulses_ = 0;
 };
 
 class LegUnits {
-public:
+  public:
     /// Zero at full retraction, stewart.legMinM (joint to joint), where homing finds the switch.
     explicit LegUnits(const StewartConfig& stewart);
     LegUnits(double countsPerMetre, double zeroLengthM);
@@ -84,7 +84,7 @@ public:
     }
     double velocityFromCountsPerS(double countsPerS) const { return countsPerS / countsPerMetre_; }
 
-private:
+  private:
     double countsPerMetre_;
     double zeroLengthM_;
 };

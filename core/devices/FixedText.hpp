@@ -14,7 +14,7 @@ template <std::size_t Capacity>
 class FixedText {
     static_assert(Capacity >= 2, "room for one character and the terminator");
 
-public:
+  public:
     FixedText() = default;
     explicit FixedText(std::string_view text) { assign(text); }
 
@@ -56,9 +56,11 @@ public:
     bool empty() const { return length_ == 0; }
     static constexpr std::size_t capacity() { return Capacity - 1; }
 
-    bool contains(std::string_view part) const { return view().find(part) != std::string_view::npos; }
+    bool contains(std::string_view part) const {
+        return view().find(part) != std::string_view::npos;
+    }
 
-private:
+  private:
     char data_[Capacity] = {};
     std::size_t length_ = 0;
 };

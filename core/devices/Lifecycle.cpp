@@ -23,8 +23,8 @@ Result Lifecycle::check(Transition transition, const char* device) const {
         case Transition::Configure:
             if (state_ == LifecycleState::Unconfigured) return Result::success();
             if (state_ == LifecycleState::Error) {
-                return Result::failure(ResultCode::Refused, "%s: %s is in Error; reset first",
-                                       what, device);
+                return Result::failure(ResultCode::Refused, "%s: %s is in Error; reset first", what,
+                                       device);
             }
             return Result::failure(ResultCode::Refused, "%s: %s already configured (state %s)",
                                    what, device, now);
@@ -35,8 +35,8 @@ Result Lifecycle::check(Transition transition, const char* device) const {
                                        "%s: %s not configured; configure first", what, device);
             }
             if (state_ == LifecycleState::Error) {
-                return Result::failure(ResultCode::Refused, "%s: %s is in Error; reset first",
-                                       what, device);
+                return Result::failure(ResultCode::Refused, "%s: %s is in Error; reset first", what,
+                                       device);
             }
             return Result::failure(ResultCode::Refused, "%s: %s already active", what, device);
         case Transition::Deactivate:
@@ -45,8 +45,8 @@ Result Lifecycle::check(Transition transition, const char* device) const {
                                    device, now);
         case Transition::Reset:
             if (state_ == LifecycleState::Error) return Result::success();
-            return Result::failure(ResultCode::Refused,
-                                   "%s: %s has no error to reset (state %s)", what, device, now);
+            return Result::failure(ResultCode::Refused, "%s: %s has no error to reset (state %s)",
+                                   what, device, now);
     }
     return Result::failure(ResultCode::Refused, "unknown transition");
 }

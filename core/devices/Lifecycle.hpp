@@ -11,7 +11,7 @@ enum class Transition : std::uint8_t { Configure, Activate, Deactivate, Reset };
 const char* toString(Transition transition);
 
 class Lifecycle {
-public:
+  public:
     LifecycleState state() const { return state_; }
     bool is(LifecycleState state) const { return state_ == state; }
     /// Reason of the last entry into Error.
@@ -27,7 +27,7 @@ public:
     /// Latches Error with its reason; the state before it decides where reset() returns.
     [[gnu::format(printf, 2, 3)]] void fail(const char* pattern, ...);
 
-private:
+  private:
     LifecycleState state_ = LifecycleState::Unconfigured;
     bool configured_ = false;  ///< configure() completed before the error
     Reason errorReason_;

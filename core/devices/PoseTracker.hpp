@@ -35,7 +35,7 @@ struct PoseSample {
 };
 
 class PoseTracker : public Device {
-public:
+  public:
     /// The newest delivered sample; never blocks. NoData before the first one. Check
     /// `sequence` for news and `lock` before using the pose.
     virtual Result latest(PoseSample& out) = 0;

@@ -31,7 +31,8 @@ constexpr std::uint32_t kLimitSwitch = 1u << 2;     ///< at a stroke end (status
 constexpr std::uint32_t kDisabled = 1u << 3;        ///< amplifier off, brake on (status)
 constexpr std::uint32_t kNotHomed = 1u << 4;        ///< no zero yet (status)
 constexpr std::uint32_t kStreamTimeout = 1u << 5;   ///< setpoints stopped; holding (status)
-constexpr std::uint32_t kNotResponding = 1u << 8;   ///< the controller does not answer (device-level)
+constexpr std::uint32_t kNotResponding = 1u
+                                         << 8;  ///< the controller does not answer (device-level)
 }  // namespace axis_fault
 
 enum class HomingState : std::uint8_t { NotHomed, Homing, Homed };
@@ -47,7 +48,7 @@ struct StewartFeedback {
 };
 
 class StewartController : public Device {
-public:
+  public:
     /// Active only: amplifiers on, brakes released, holding the current lengths.
     virtual Result enable() = 0;
     virtual Result disable() = 0;

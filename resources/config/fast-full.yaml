@@ -5,7 +5,7 @@
 # stiffness and the anchor points of FAST are not published: they are estimates throughout.
 #
 # Units, frames and the loader's rules are those of fast50m.yaml (see its header): every key
-# known, every field required except gravity_m_s2, planner.* and the derived
+# known, every field required except gravity_m_s2, planner.*, devices.*, plant.* and the derived
 # stewart.leg_min_m/leg_max_m; plain finite numbers within the allowed ranges.
 #
 # Geometry check behind the tower height: reflector centre of curvature C = (0, 0, 300) with
@@ -126,3 +126,76 @@ planner:
   enumeration_step_deg: 0.01
   max_condition_number: 1.0e4
   cabin_tilt_fraction: 0.35  # FAST's published split (14 deg of 40), as in fast50m.yaml
+
+# Optional section: the devices (see fast50m.yaml for the meaning of each key).
+devices:
+  cable_drives:
+    implementation: simulator
+    channel_max_frequency_hz: 500000  # estimate: as the 50 m model; the motor needs 62.5 kHz
+    following_error_limit_pulses: 12500  # estimate: 5 motor turns, 63 mm of cable
+    overload_factor: 1.5              # estimate: as the 50 m model
+    overload_time_s: 0.5
+  stewart_controller:
+    implementation: simulator
+    update_rate_hz: 1000.0
+    following_error_limit_m: 0.005    # estimate: 100x the 0.05 mm repeatability
+    overload_factor: 1.0
+    overload_time_s: 0.1
+    stream_timeout_s: 0.05
+    homing_speed_m_per_s: 0.02        # estimate: well below leg_max_speed_m_per_s = 0.15
+    address: "192.168.10.20"          # hardware only: placeholder
+    port: 5001                        # hardware only: placeholder
+  pose_tracker:
+    implementation: simulator
+    latency_s: 0.01                   # estimate: laser tracker (FAST's total station: 240 ms)
+    address: "192.168.10.30"          # hardware only: placeholder
+    port: 700                         # hardware only: placeholder
+  faults: []
+
+# The simulated world (see fast50m.yaml); the controller never reads it. estimate throughout:
+# the 50 m model's values scaled where the size matters, as noted.
+plant:
+  seed: 1
+  errors:
+    cable_weight_sigma_fraction: 0.03
+    cable_stiffness_sigma_fraction: 0.05
+    tower_top_sigma_m: 0.02              # estimate: total-station survey of 100 m towers
+    drum_radius_sigma_fraction: 0.001
+    cabin_mass_sigma_fraction: 0.02
+    cog_offset_sigma_m: 0.1              # estimate: ~13x the 50 m model's
+    winch_zero_offset_sigma_m: 0.05      # estimate: homing of km-scale cables
+    leg_zero_offset_sigma_m: 1.0e-4
+  wind:
+    mean_speed_m_per_s: 4.0              # DESIGN §3.10: 4-8 m/s at the site
+    towards_azimuth_deg: 0.0
+    turbulence_intensity: 0.15
+    integral_length_scale_m: 340.0       # estimate: IEC 61400-1 Kaimal, 8.1 x 42 m above 60 m
+    air_density_kg_per_m3: 1.2
+    drag_coefficient: 1.0
+    drag_area_m2: 0.0                    # 0: pi r^2 of the 13 m cabin
+    centre_of_pressure_height_m: 2.76    # estimate: 4 r / (3 pi) at r = 6.5 m
+  damping:
+    # estimate: the 50 m model's scaled with the critical damping 2 sqrt(k m) of the slowest
+    # mode, ~10 kN/m x 30 t against ~250 N/m x 157 kg: 87x.
+    cable_chord_Ns_per_m: 13000.0
+    angular_Nms_per_rad: 50000.0
+  winch_servo:
+    natural_frequency_hz: 3.0            # estimate: slower loop of a 380 kW drive
+    damping_ratio: 0.8
+    peak_torque_factor: 2.0              # estimate: large drives have less peak reserve
+    inertia_at_motor_kg_m2: 3.0          # estimate: rotor of a 380 kW motor plus the drum
+  leg_servo:
+    natural_frequency_hz: 10.0           # estimate: 7 t platform
+    damping_ratio: 0.7
+  timing:
+    step_s: 0.001
+    substeps: 2
+    reference_extrapolation_s: 0.05
+  tracker:
+    position_noise_m: 1.0e-3             # as tracker.position_accuracy_m
+    orientation_noise_arcsec: 10.0       # as tracker.orientation_accuracy_arcsec
+    latency_s: 0.01                      # as devices.pose_tracker.latency_s
+    dropout_probability: 0.001
+    beam_break_rate_per_s: 0.0
+    beam_break_duration_s: 0.5
+    reacquire_s: 1.0

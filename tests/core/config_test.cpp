@@ -829,5 +829,236 @@ TEST(ConfigRoundTrip, EveryFieldSurvivesWithNonDefaultValues) {
     expectSameConfig(expected, again);
 }
 
+// ---------------------------------------------------------------- devices and plant sections
+
+/// (path, line, value) of every "    key: value" line of the devices section (two levels deep).
+std::vector<FieldLine> deviceFieldLines(const std::string& text) {
+    std::vector<FieldLine> out;
+    const std::vector<std::string> lines = splitLines(text);
+    const int start = lineStarting(text, "devices:");
+    std::string device;
+    for (std::size_t i = static_cast<std::size_t>(start); i < lines.size(); ++i) {
+        const std::string& l = lines[i];
+        if (!l.empty() && l[0] != ' ' && l[0] != '#') break;  // the next section
+        const std::size_t colon = l.find(':');
+        if (colon == std::string::npos || l.find_first_not_of(' ') >= l.size() ||
+            l[l.find_first_not_of(' ')] == '#')
+            continue;
+        if (l.rfind("  ", 0) == 0 && l[2] != ' ') {
+            device = l.substr(2, colon - 2);
+            continue;
+        }
+        if (l.rfind("    ", 0) != 0 || l[4] == ' ') continue;
+        std::string value = l.substr(colon + 1);
+        value = value.substr(0, value.find('#'));
+        value.erase(0, value.find_first_not_of(' '));
+        out.push_back(
+            {"devices." + device, l.substr(4, colon - 4), static_cast<int>(i + 1), value});
+    }
+    return out;
+}
+
+TEST(DeviceConfig, ShippedFilesChooseTheSimulators) {
+    for (const std::string& path : {kFast50mPath, kFastFullPath}) {
+        const Config c = loadConfig(path);
+        EXPECT_EQ(c.devices.cableDrives.implementation, DeviceImplementation::Simulator);
+        EXPECT_EQ(c.devices.stewartController.implementation, DeviceImplementation::Simulator);
+        EXPECT_EQ(c.devices.poseTracker.implementation, DeviceImplementation::Simulator);
+        EXPECT_EQ(c.devices.cableDrives.channelMaxFrequencyHz, 500000.0);
+        EXPECT_EQ(c.devices.stewartController.updateRateHz, 1000.0);
+        EXPECT_EQ(c.devices.poseTracker.port, 700);
+        // The card outruns the motor: 2000 rpm x 2500 pulses / 60 s = 83.3 kHz.
+        EXPECT_GT(c.devices.cableDrives.channelMaxFrequencyHz,
+                  c.winch.maxMotorRpm / 60.0 * c.winch.encoderPulsesPerRev);
+    }
+    const Config c = loadConfig(kFast50mPath);
+    EXPECT_EQ(c.devices.cableDrives.followingErrorLimitPulses, 12500.0);
+    EXPECT_EQ(c.devices.cableDrives.overloadFactor, 1.5);
+    EXPECT_EQ(c.devices.stewartController.followingErrorLimitM, 0.002);
+    EXPECT_EQ(c.devices.stewartController.streamTimeoutS, 0.05);
+    EXPECT_EQ(c.devices.stewartController.homingSpeedMPerS, 0.02);
+    EXPECT_EQ(c.devices.stewartController.address, "192.168.10.20");
+    EXPECT_EQ(c.devices.stewartController.port, 5001);
+    EXPECT_EQ(c.devices.poseTracker.latencyS, 0.004);
+    EXPECT_EQ(c.devices.poseTracker.address, "192.168.10.30");
+}
+
+TEST(DeviceConfig, TheSectionAndEachFieldMayBeLeftOut) {
+    const std::string text = readText(kFast50mPath);
+    const Config defaults;
+    {  // no devices section at all
+        std::vector<std::string> lines = splitLines(text);
+        const int from = lineStarting(text, "devices:");
+        const int to = lineStarting(text, "plant:");
+        lines.erase(lines.begin() + from - 1, lines.begin() + to - 1);
+        const Config c = loadConfigFromString(joinLines(lines), kSource);
+        EXPECT_EQ(c.devices.cableDrives.implementation, DeviceImplementation::Simulator);
+        EXPECT_EQ(c.devices.stewartController.followingErrorLimitM,
+                  defaults.devices.stewartController.followingErrorLimitM);
+        EXPECT_EQ(c.devices.poseTracker.address, defaults.devices.poseTracker.address);
+    }
+    int checked = 0;
+    for (const FieldLine& f : deviceFieldLines(text)) {
+        if (f.key == "faults") continue;
+        std::vector<std::string> lines = splitLines(text);
+        lines.erase(lines.begin() + f.line - 1);
+        EXPECT_NO_THROW(loadConfigFromString(joinLines(lines), kSource))
+            << f.section << "." << f.key;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 18);
+}
+
+TEST(DeviceConfig, EveryDeviceNumberHasABoundedRange) {
+    const std::string text = readText(kFast50mPath);
+    int checked = 0;
+    for (const FieldLine& f : deviceFieldLines(text)) {
+        if (f.key == "implementation" || f.key == "address" || f.key == "faults") continue;
+        const std::string path = f.section + "." + f.key;
+        for (const std::string bad : {"1e30", "-1e30"}) {
+            std::vector<std::string> lines = splitLines(text);
+            lines[static_cast<std::size_t>(f.line - 1)] = "    " + f.key + ": " + bad;
+            const ConfigError e = errorOf(joinLines(lines));
+            EXPECT_EQ(e.field(), path);
+            EXPECT_EQ(e.line(), f.line) << path;
+            EXPECT_TRUE(contains(e.problem(), bad + " is out of range (allowed: ")) << e.what();
+        }
+        ++checked;
+    }
+    EXPECT_EQ(checked, 13);
+}
+
+TEST(DeviceConfig, ImplementationIsAChoice) {
+    const std::string text = readText(kFast50mPath);
+    const int devices = lineStarting(text, "devices:");
+    const int line =
+        lineStarting(text, "    implementation:", lineStarting(text, "  pose_tracker:", devices));
+    std::vector<std::string> lines = splitLines(text);
+    lines[static_cast<std::size_t>(line - 1)] = "    implementation: hardware";
+    EXPECT_EQ(loadConfigFromString(joinLines(lines), kSource).devices.poseTracker.implementation,
+              DeviceImplementation::Hardware);
+    lines[static_cast<std::size_t>(line - 1)] = "    implementation: simulater";
+    const ConfigError e = errorOf(joinLines(lines));
+    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(e.field(), "devices.pose_tracker.implementation");
+    EXPECT_EQ(e.problem(), "'simulater' is not a choice (allowed: one of simulator, hardware)");
+}
+
+TEST(DeviceConfig, ErrorsAreLocated) {
+    const std::string text = readText(kFast50mPath);
+    const int devices = lineStarting(text, "devices:");
+    {
+        const Edit edit = replaceLine(text, "  pose_tracker:", "  pose_traker:", devices);
+        const ConfigError e = errorOf(edit.text);
+        EXPECT_EQ(e.line(), edit.line);
+        EXPECT_EQ(e.field(), "devices.pose_traker");
+        EXPECT_EQ(e.problem(),
+                  "unknown key; did you mean 'pose_tracker'? (allowed: cable_drives, "
+                  "stewart_controller, pose_tracker, faults)");
+    }
+    {
+        const Edit edit = replaceLine(text, "    port:", "    port: 5001.5", devices);
+        const ConfigError e = errorOf(edit.text);
+        EXPECT_EQ(e.line(), edit.line);
+        EXPECT_EQ(e.field(), "devices.stewart_controller.port");
+        EXPECT_EQ(e.problem(),
+                  "5001.5 is not a whole number (allowed: a whole number ≥ 1 and ≤ 65535)");
+    }
+    {
+        const Edit edit = replaceLine(text, "    address:", "    address: [1, 2]", devices);
+        const ConfigError e = errorOf(edit.text);
+        EXPECT_EQ(e.field(), "devices.stewart_controller.address");
+        EXPECT_EQ(
+            e.problem(),
+            "expected a name, got a list (allowed: a non-empty name without control characters)");
+    }
+    {
+        std::vector<std::string> lines = splitLines(text);
+        const int to = lineStarting(text, "plant:");
+        lines.erase(lines.begin() + devices - 1, lines.begin() + to - 1);
+        lines.insert(lines.begin() + devices - 1, "devices: simulator");
+        const ConfigError e = errorOf(joinLines(lines));
+        EXPECT_EQ(e.line(), devices);
+        EXPECT_EQ(e.field(), "devices");
+        EXPECT_EQ(e.problem(),
+                  "expected a map of fields, got a single value (allowed: a map of cable_drives, "
+                  "stewart_controller, pose_tracker, faults)");
+    }
+    {
+        const Edit edit = replaceLine(
+            text, "    homing_speed_m_per_s:", "    homing_speed_m_per_s: 0.4", devices);
+        const ConfigError e = errorOf(edit.text);
+        EXPECT_EQ(e.line(), edit.line);
+        EXPECT_EQ(e.field(), "devices.stewart_controller.homing_speed_m_per_s");
+        EXPECT_TRUE(contains(e.problem(), "(allowed: ≤ stewart.leg_max_speed_m_per_s)"))
+            << e.what();
+    }
+    {  // 1 kHz updates: a timeout shorter than 1 ms could never be met
+        const Edit edit =
+            replaceLine(text, "    stream_timeout_s:", "    stream_timeout_s: 0.0005", devices);
+        const ConfigError e = errorOf(edit.text);
+        EXPECT_EQ(e.line(), edit.line);
+        EXPECT_EQ(e.field(), "devices.stewart_controller.stream_timeout_s");
+        EXPECT_EQ(
+            e.problem(),
+            "5e-04 is shorter than one update, 1 / update_rate_hz = 0.001 (allowed: ≥ 0.001)");
+    }
+}
+
+TEST(DeviceConfig, ThePlantSectionAndTheFaultListAreNotTheCoresToRead) {
+    // The core accepts whatever the simulated world's sections hold (drivers/sim reads them)
+    // and keeps none of it: the controller must never see the plant's truth.
+    std::string text = readText(kFast50mPath);
+    const std::string withPlant = text.substr(0, text.find("\nplant:") + 1) +
+                                  "plant:\n  anything: [1, {b: 2}]\n  seed: not a number\n";
+    EXPECT_NO_THROW(loadConfigFromString(withPlant, kSource));
+    const Edit faults = replaceLine(text, "  faults:", "  faults: {whatever: 1}");
+    EXPECT_NO_THROW(loadConfigFromString(faults.text, kSource));
+    const std::string yaml = configToYaml(loadConfig(kFast50mPath));
+    EXPECT_FALSE(contains(yaml, "plant"));
+    EXPECT_FALSE(contains(yaml, "faults"));
+    EXPECT_TRUE(contains(yaml, "devices:\n  cable_drives:\n    implementation: \"simulator\"\n"));
+    // The top level still refuses what nobody owns.
+    const ConfigError e = errorOf(text + "plnat:\n  seed: 1\n");
+    EXPECT_EQ(e.field(), "plnat");
+    EXPECT_TRUE(contains(e.problem(), "did you mean 'plant'")) << e.what();
+}
+
+TEST(DeviceConfig, EveryDeviceFieldRoundTrips) {
+    Config c = loadConfig(kFast50mPath);
+    c.devices.cableDrives = {DeviceImplementation::Hardware, 250000.0, 9999.0, 2.5, 0.25};
+    c.devices.stewartController = {DeviceImplementation::Hardware,
+                                   2000.0,
+                                   0.0015,
+                                   1.2,
+                                   0.2,
+                                   0.02,
+                                   0.01,
+                                   "controller.local",
+                                   6001};
+    c.devices.poseTracker = {DeviceImplementation::Hardware, 1.0 / 300.0, "10.0.0.7", 7000};
+    const Config again = loadConfigFromString(configToYaml(c), "snapshot");
+    const DevicesConfig& a = again.devices;
+    EXPECT_EQ(a.cableDrives.implementation, DeviceImplementation::Hardware);
+    EXPECT_EQ(a.cableDrives.channelMaxFrequencyHz, 250000.0);
+    EXPECT_EQ(a.cableDrives.followingErrorLimitPulses, 9999.0);
+    EXPECT_EQ(a.cableDrives.overloadFactor, 2.5);
+    EXPECT_EQ(a.cableDrives.overloadTimeS, 0.25);
+    EXPECT_EQ(a.stewartController.implementation, DeviceImplementation::Hardware);
+    EXPECT_EQ(a.stewartController.updateRateHz, 2000.0);
+    EXPECT_EQ(a.stewartController.followingErrorLimitM, 0.0015);
+    EXPECT_EQ(a.stewartController.overloadFactor, 1.2);
+    EXPECT_EQ(a.stewartController.overloadTimeS, 0.2);
+    EXPECT_EQ(a.stewartController.streamTimeoutS, 0.02);
+    EXPECT_EQ(a.stewartController.homingSpeedMPerS, 0.01);
+    EXPECT_EQ(a.stewartController.address, "controller.local");
+    EXPECT_EQ(a.stewartController.port, 6001);
+    EXPECT_EQ(a.poseTracker.implementation, DeviceImplementation::Hardware);
+    EXPECT_EQ(a.poseTracker.latencyS, 1.0 / 300.0);
+    EXPECT_EQ(a.poseTracker.address, "10.0.0.7");
+    EXPECT_EQ(a.poseTracker.port, 7000);
+    expectSameConfig(c, again);
+}
+
 }  // namespace
 }  // namespace m3

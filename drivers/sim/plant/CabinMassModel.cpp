@@ -75,16 +75,15 @@ CabinMassModel::CabinMassModel(const PlantParameters& parameters, const StewartG
     const double upperHalfKg = lumping.legMassKg - lowerHalfKg;
     moving_.legMassAtBaseKg = 0.0;
 
-    RigidInertia rigid =
-        hemisphericalCabinInertia(parameters.cabinMassKg, parameters.nominal.cabin.diameterM,
-                                  parameters.cabinCogM);
+    RigidInertia rigid = hemisphericalCabinInertia(
+        parameters.cabinMassKg, parameters.nominal.cabin.diameterM, parameters.cabinCogM);
     Vec3 legMomentAtHome = Vec3::Zero();  // of both leg halves, cabin frame, platform at home
     const Transform home = poseToTransform(stewart.homePose);
     for (int i = 0; i < kLegCount; ++i) {
         const Vec3 base = baseOriginInCabinM_ + geometry.baseJointsM[i];
         rigid = rigid + RigidInertia::pointMass(lowerHalfKg, base);
-        legMomentAtHome +=
-            lowerHalfKg * base + upperHalfKg * (baseOriginInCabinM_ + home * geometry.platformJointsM[i]);
+        legMomentAtHome += lowerHalfKg * base +
+                           upperHalfKg * (baseOriginInCabinM_ + home * geometry.platformJointsM[i]);
     }
     const double structureKg = nonMovingKg - kLegCount * lumping.legMassKg;
     if (structureKg > 0.0) {
@@ -95,11 +94,18 @@ CabinMassModel::CabinMassModel(const PlantParameters& parameters, const StewartG
 }
 
 RigidInertia CabinMassModel::movingInCabin(const Vec6& platformPose) const {
-    const Mat3 r = stewart_detail::rotationFromEuler(platformPose[3], platformPose[4], platformPose[5]);
+    return movingInCabin(
+        platformPose.head<3>(),
+        stewart_detail::rotationFromEuler(platformPose[3], platformPose[4], platformPose[5]));
+}
+
+RigidInertia CabinMassModel::movingInCabin(const Vec3& platformPositionM,
+                                           const Mat3& platformRotation) const {
     RigidInertia body;
     body.massKg = moving_.massKg;
-    body.cogM = baseOriginInCabinM_ + platformPose.head<3>() + r * moving_.cogM;
-    body.inertiaAboutCogKgM2 = r * moving_.inertiaAboutCogKgM2 * r.transpose();
+    body.cogM = baseOriginInCabinM_ + platformPositionM + platformRotation * moving_.cogM;
+    body.inertiaAboutCogKgM2 =
+        platformRotation * moving_.inertiaAboutCogKgM2 * platformRotation.transpose();
     return body;
 }
 

@@ -38,7 +38,7 @@ RigidInertia hemisphericalCabinInertia(double massKg, double diameterM, const Ve
 Eigen::Matrix<double, 6, 6> spatialInertia(const RigidInertia& body);
 
 class CabinMassModel {
-public:
+  public:
     CabinMassModel() = default;
     CabinMassModel(const PlantParameters& parameters, const StewartGeometry& geometry);
 
@@ -49,11 +49,13 @@ public:
     const StewartInertia& moving() const { return moving_; }
     /// The moving body at platform pose `platformPose` (in the base frame), cabin frame.
     RigidInertia movingInCabin(const Vec6& platformPose) const;
+    /// Same, from the platform's position and rotation in the base frame.
+    RigidInertia movingInCabin(const Vec3& platformPositionM, const Mat3& platformRotation) const;
     /// rigid() + movingInCabin(platformPose).
     RigidInertia composite(const Vec6& platformPose) const;
     const Vec3& baseOriginInCabinM() const { return baseOriginInCabinM_; }
 
-private:
+  private:
     RigidInertia rigid_;
     StewartInertia moving_;
     Vec3 baseOriginInCabinM_ = Vec3::Zero();

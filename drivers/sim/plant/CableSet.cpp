@@ -30,15 +30,15 @@ void CableSet::evaluate(const Vec3& positionM, const Mat3& rotation, const Vec3&
     for (int i = 0; i < kCableCount; ++i) {
         CableSample& out = samples_[i];
         CableGeometry g;
-        const bool geometryOk =
-            cableGeometry(positionM, rotation, anchorsM_[i], towerTopsM_[i], g);
+        const bool geometryOk = cableGeometry(positionM, rotation, anchorsM_[i], towerTopsM_[i], g);
         out.anchorGlobalM = g.anchorGlobalM;
         out.spanM = g.spanM;
         out.riseM = g.riseM;
         CatenarySolution& s = solutions_[i];
         const bool warm = s.status == CatenaryStatus::Ok;
-        if (geometryOk) s = solveCatenaryForward(cables_[i], g.spanM, g.riseM, lengthsM[i],
-                                                 warm ? &s : nullptr);
+        if (geometryOk)
+            s = solveCatenaryForward(cables_[i], g.spanM, g.riseM, lengthsM[i],
+                                     warm ? &s : nullptr);
         out.failed = !geometryOk || s.status != CatenaryStatus::Ok;
         if (out.failed) {
             s.status = CatenaryStatus::NoConvergence;  // no warm start from it

@@ -30,7 +30,7 @@ struct CableSample {
 };
 
 class CableSet {
-public:
+  public:
     CableSet() = default;
     CableSet(const std::array<Vec3, kCableCount>& towerTopsM,
              const std::array<Vec3, kCableCount>& anchorsM,
@@ -57,7 +57,7 @@ public:
     /// Forgets the warm starts (the next evaluation starts cold).
     void resetWarmStarts();
 
-private:
+  private:
     std::array<Vec3, kCableCount> towerTopsM_{};
     std::array<Vec3, kCableCount> anchorsM_{};
     std::array<CatenaryCable, kCableCount> cables_{};

@@ -9,7 +9,7 @@
 namespace m3::sim {
 
 class GaussianSource {
-public:
+  public:
     explicit GaussianSource(std::uint64_t seed) : generator_(seed) {}
 
     double next() {
@@ -27,7 +27,7 @@ public:
         return radius * std::cos(angle);
     }
 
-private:
+  private:
     std::mt19937_64 generator_;
     double spare_ = 0.0;
     bool hasSpare_ = false;

@@ -16,10 +16,10 @@
 namespace m3::sim {
 
 class LegActuator {
-public:
+  public:
     LegActuator() = default;
-    LegActuator(const StewartConfig& stewart, const LegServoSettings& settings,
-                double zeroOffsetM, double stepS, double extrapolationS);
+    LegActuator(const StewartConfig& stewart, const LegServoSettings& settings, double zeroOffsetM,
+                double stepS, double extrapolationS);
 
     /// At rest with the encoder reading `referenceLengthM` (true length = it + offset),
     /// enabled, no trip, not stuck.
@@ -43,7 +43,7 @@ public:
     bool atStrokeEnd() const { return atStrokeEnd_; }
     const PositionServo& servo() const { return servo_; }
 
-private:
+  private:
     PositionServo servo_;
     double zeroOffsetM_ = 0.0;
     double minTrueM_ = 0.0;

@@ -19,8 +19,8 @@ struct PlantParameters {
     PlantSettings settings;
     std::uint64_t seed = 0;
 
-    std::array<Vec3, kCableCount> towerTopsM{};  ///< true cable exit points, global frame
-    std::array<Vec3, kCableCount> anchorsM{};    ///< cabin frame (taken as nominal)
+    std::array<Vec3, kCableCount> towerTopsM{};       ///< true cable exit points, global frame
+    std::array<Vec3, kCableCount> anchorsM{};         ///< cabin frame (taken as nominal)
     std::array<CatenaryCable, kCableCount> cables{};  ///< true w and EA of each cable
     std::array<double, kCableCount> drumRadiusM{};    ///< true drum radius of each winch
     /// True unstretched length at encoder zero minus the length the controller believes
@@ -28,7 +28,7 @@ struct PlantParameters {
     std::array<double, kCableCount> cableZeroOffsetM{};
     /// True joint-to-joint length minus what the leg's own encoder reads.
     std::array<double, kLegCount> legZeroOffsetM{};
-    double cabinMassKg = 0.0;  ///< the cabin alone (the platform's masses stay nominal)
+    double cabinMassKg = 0.0;       ///< the cabin alone (the platform's masses stay nominal)
     Vec3 cabinCogM = Vec3::Zero();  ///< the cabin alone, cabin frame
 
     /// Copies `nominal` and perturbs it with GaussianSource(seed) (mt19937_64), each error a normal

@@ -9,7 +9,7 @@ namespace {
 
 /// Collects the first field outside its closed range.
 class RangeCheck {
-public:
+  public:
     void check(const char* field, double value, double lo, double hi) {
         if (!first_.empty()) return;
         if (std::isfinite(value) && value >= lo && value <= hi) return;
@@ -19,7 +19,7 @@ public:
     }
     const std::string& result() const { return first_; }
 
-private:
+  private:
     std::string first_;
 };
 

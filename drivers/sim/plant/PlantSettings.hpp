@@ -45,8 +45,9 @@ struct WindSettings {
 
 /// Structural damping: the only dissipation besides aerodynamic drag.
 struct DampingSettings {
-    /// Dashpot along each cable's chord (N s/m): force c * d(chord)/dt. Estimate: about 1 %
-    /// of critical damping in the cabin's slowest mode on the 50 m model (see Plant.hpp).
+    /// Dashpot along each cable's chord (N s/m): force c * d(chord)/dt. Estimate: a damping
+    /// ratio of about 1 % in the cabin's slowest mode at the zenith of the 50 m model (0.8 %;
+    /// 1-3 % in the faster modes; PlantModes::dampingRatios), usual for steel-rope structures.
     double cableChordNsPerM = 150.0;
     /// Angular dashpot on the cabin (N m s/rad), e.g. air and joint friction. Small.
     double angularNmsPerRad = 2.0;
@@ -72,7 +73,7 @@ struct LegServoSettings {
 /// Fixed-step integration (see Plant.hpp for why these values).
 struct PlantTimingSettings {
     double stepS = 1e-3;  ///< plant step: drives, legs, platform, wind
-    int substeps = 2;     ///< Störmer-Verlet substeps of the cabin on its cables per plant step
+    int substeps = 1;     ///< Störmer-Verlet substeps of the cabin on its cables per plant step
     /// A reference keeps advancing at its rate for at most this long after the last
     /// set*Reference call, then holds (a pulse train or a position stream that stopped).
     double referenceExtrapolationS = 0.05;

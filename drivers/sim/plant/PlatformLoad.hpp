@@ -1,8 +1,8 @@
 #pragma once
 // What the Stewart platform does to the cabin. From the six true leg lengths and rates:
-// the platform's pose by the core's forwardKinematics (warm-started from the last pose), its
-// twist from the leg rates through the leg Jacobian (twist = J^-1 dL/dt), its acceleration
-// by a finite difference of the twist over the plant step, and then the core's
+// the platform's pose by the core's forwardKinematics (warm-started from the last two poses),
+// its twist and acceleration by finite differences of the pose and twist over the plant step
+// (so they lag by half a step and a step), and then the core's
 // inverseDynamics with gravity expressed in the base frame (so a tilted cabin is right):
 // the leg forces (for overload watching) and the reaction on the base.
 //
@@ -22,7 +22,7 @@
 namespace m3::sim {
 
 class PlatformLoad {
-public:
+  public:
     PlatformLoad() = default;
     PlatformLoad(const StewartGeometry& geometry, const StewartInertia& moving);
 
@@ -35,6 +35,8 @@ public:
                 const Vec3& gravityInBase);
 
     const Vec6& pose() const { return motion_.pose; }
+    /// Rotation of the platform frame in the base frame (of pose()).
+    const Mat3& rotation() const { return rotation_; }
     const StewartMotion& motion() const { return motion_; }
     const Vec6& legForcesN() const { return legForcesN_; }
     /// Reaction of the relative motion alone (weight excluded): force and moment about the
@@ -45,10 +47,12 @@ public:
     bool moving() const { return moving_; }
     int failures() const { return failures_; }
 
-private:
+  private:
     StewartGeometry geometry_;
     StewartInertia inertia_;
     StewartMotion motion_;
+    Vec6 previousPose_ = Vec6::Zero();
+    Mat3 rotation_ = Mat3::Identity();
     Vec6 legLengthsM_ = Vec6::Zero();
     Vec6 legForcesN_ = Vec6::Zero();
     Vec3 dynamicForceN_ = Vec3::Zero();

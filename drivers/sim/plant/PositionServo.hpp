@@ -17,7 +17,7 @@
 namespace m3::sim {
 
 class PositionServo {
-public:
+  public:
     PositionServo() = default;
     PositionServo(double naturalFrequencyHz, double dampingRatio, double stepS,
                   double extrapolationS);
@@ -46,7 +46,7 @@ public:
     double stepS() const { return dt_; }
     bool saturatedLastStep() const { return saturated_; }
 
-private:
+  private:
     double wn_ = 0.0;
     double zeta_ = 0.0;
     double dt_ = 0.0;

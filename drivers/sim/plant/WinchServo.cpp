@@ -26,7 +26,9 @@ void WinchServo::setEnabled(bool enabled, double timeS) {
     enabled_ = enabled;
 }
 
-void WinchServo::setFault(bool faulted) { faulted_ = faulted; }
+void WinchServo::setFault(bool faulted) {
+    faulted_ = faulted;
+}
 
 void WinchServo::step(double timeS, double towerTensionN) {
     if (braked()) {
@@ -34,8 +36,8 @@ void WinchServo::step(double timeS, double towerTensionN) {
         return;
     }
     const double cable = cableTorqueNm(towerTensionN);
-    servo_.step(timeS, (cable - peakTorqueNm_) / inertiaKgM2_, (cable + peakTorqueNm_) / inertiaKgM2_,
-                maxSpeedRadPerS_);
+    servo_.step(timeS, (cable - peakTorqueNm_) / inertiaKgM2_,
+                (cable + peakTorqueNm_) / inertiaKgM2_, maxSpeedRadPerS_);
 }
 
 }  // namespace m3::sim

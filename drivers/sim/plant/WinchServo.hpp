@@ -17,7 +17,7 @@
 namespace m3::sim {
 
 class WinchServo {
-public:
+  public:
     WinchServo() = default;
     WinchServo(const WinchConfig& hardware, const WinchServoSettings& settings, double drumRadiusM,
                double stepS, double extrapolationS);
@@ -50,7 +50,7 @@ public:
     bool braked() const { return !enabled_ || faulted_; }
     const PositionServo& servo() const { return servo_; }
 
-private:
+  private:
     PositionServo servo_;
     double drumRadiusM_ = 0.2;
     double gearRatio_ = 60.0;

@@ -46,10 +46,13 @@ void WindModel::step(double dtS) {
         }
         cachedDtS_ = dtS;
     }
-    for (int k = 0; k < 3; ++k) gustUnit_[k] = decay_[k] * gustUnit_[k] + drive_[k] * normal_.next();
+    for (int k = 0; k < 3; ++k)
+        gustUnit_[k] = decay_[k] * gustUnit_[k] + drive_[k] * normal_.next();
 }
 
-Vec3 WindModel::meanVelocityMPerS() const { return settings_.meanSpeedMPerS * along_; }
+Vec3 WindModel::meanVelocityMPerS() const {
+    return settings_.meanSpeedMPerS * along_;
+}
 
 Vec3 WindModel::velocityMPerS() const {
     return meanVelocityMPerS() + sigma_[0] * gustUnit_[0] * along_ +

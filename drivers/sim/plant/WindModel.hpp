@@ -20,7 +20,7 @@
 namespace m3::sim {
 
 class WindModel {
-public:
+  public:
     /// `dragAreaM2` is used when settings.dragAreaM2 is 0. Gusts start from a draw of their
     /// stationary distribution, so statistics hold from t = 0.
     WindModel(const WindSettings& settings, double dragAreaM2, std::uint64_t seed);
@@ -40,7 +40,7 @@ public:
     /// Along-wind gust time scale T_u (s).
     double timeScaleS() const { return timeScaleS_[0]; }
 
-private:
+  private:
     void derive();
 
     WindSettings settings_;

@@ -1,0 +1,169 @@
+// m3ctl simulate: a scenario of issue 4 run headless on the simulated world — the paper's arc
+// and line, or station keeping — with its summary, its SQLite record and plots in the manner
+// of the paper's Figs. 6-8.
+#include <filesystem>
+#include <fstream>
+
+#include "app/m3ctl/Command.hpp"
+#include "app/plots/PngPlot.hpp"
+#include "app/session/SimSession.hpp"
+#include "drivers/sim/SimSettingsLoader.hpp"
+
+namespace m3::cli {
+namespace {
+
+struct SimulateArgs {
+    std::string scenario;
+    double windMPerS = 0.0;
+    std::uint64_t seed = 1;
+    bool noPreadjust = false;
+    std::string plannerDelay;
+    std::string outDir;
+};
+
+Json axes(const std::array<app::AxisStats, 3>& a) {
+    Json j;
+    const char* names[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) j[names[k]] = {{"rms", a[k].rms}, {"peak", a[k].peak}};
+    return j;
+}
+
+Json summaryJson(const app::RunSummary& r) {
+    return {{"scenario", r.scenario},
+            {"completed", r.completed},
+            {"final_state", r.finalState},
+            {"cabin_error_mm", axes(r.cabinErrorMm)},
+            {"feed_error_mm", axes(r.feedErrorMm)},
+            {"feed_orientation_error_arcmin",
+             {{"rms", r.feedOrientationErrorArcmin.rms}, {"peak", r.feedOrientationErrorArcmin.peak}}},
+            {"cabin_error_reduction_percent", r.cabinReductionPercent},
+            {"waits", {{"count", r.waitCount}, {"total_s", r.waitTotalS}}},
+            {"planner_ms", {{"median", r.plannerMsMedian}, {"p99", r.plannerMsP99}, {"max", r.plannerMsMax}}},
+            {"loop_us", {{"median", r.loopUsMedian}, {"p99", r.loopUsP99}, {"max", r.loopUsMax}}},
+            {"max_feed_step_mm", r.maxFeedStepMm},
+            {"cabin_peak_to_peak_first_20s_mm", r.cabinPeakToPeakFirst20sMm},
+            {"feed_peak_initial_mm", r.feedPeakInitialMm},
+            {"feed_peak_steady_mm", r.feedPeakSteadyMm},
+            {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
+            {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
+            {"alarms", r.alarms},
+            {"sim_time_s", r.simTimeS},
+            {"wall_s", r.wallS}};
+}
+
+plots::Series seriesOf(const std::string& name, const std::vector<double>& t,
+                       const std::vector<double>& y) {
+    return {name, t, y};
+}
+
+std::vector<double> column(const std::vector<std::array<double, 3>>& v, int k) {
+    std::vector<double> out;
+    out.reserve(v.size());
+    for (const auto& a : v) out.push_back(a[k]);
+    return out;
+}
+
+/// Figs. 6-7 of `r`; Fig. 8 when both preadjustment variants were run.
+void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
+                const app::RunSummary* with, const app::RunSummary* without) {
+    const auto& s = r.series;
+    std::string error;
+    // Fig. 6: cable lengths and theta.
+    plots::Chart lengths{"Unstretched cable lengths", "time (s)", "L0 (m)", {}};
+    for (int i = 0; i < kCableCount; ++i) {
+        std::vector<double> y;
+        for (const auto& l : s.unstretchedLengthsM) y.push_back(l[i]);
+        lengths.series.push_back(seriesOf("cable " + std::to_string(i + 1), s.timeS, y));
+    }
+    plots::Chart theta{"Cabin rotation theta (eq. 2)", "time (s)", "theta (deg)",
+                       {seriesOf("theta", s.timeS, s.thetaDeg)}};
+    if (!plots::writePng((dir / "cables_theta.png").string(), {lengths, theta}, error))
+        throw RefusedError(error);
+    // Fig. 7: cabin against feed error per axis.
+    std::vector<plots::Chart> errors;
+    const char* names[] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k)
+        errors.push_back({std::string("Position error in ") + names[k], "time (s)", "error (mm)",
+                          {seriesOf("cabin", s.timeS, column(s.cabinErrorMm, k)),
+                           seriesOf("feed", s.timeS, column(s.feedErrorMm, k))}});
+    if (!plots::writePng((dir / "errors.png").string(), errors, error)) throw RefusedError(error);
+    // Fig. 8: with and without preadjustment.
+    if (with != nullptr && without != nullptr) {
+        std::vector<plots::Chart> compare;
+        for (int k = 0; k < 2; ++k)
+            compare.push_back({std::string("Errors with and without preadjustment, ") + names[k],
+                               "time since start (s)", "error (mm)",
+                               {seriesOf("cabin, with", with->series.timeS, column(with->series.cabinErrorMm, k)),
+                                seriesOf("feed, with", with->series.timeS, column(with->series.feedErrorMm, k)),
+                                seriesOf("cabin, without", without->series.timeS, column(without->series.cabinErrorMm, k)),
+                                seriesOf("feed, without", without->series.timeS, column(without->series.feedErrorMm, k))}});
+        if (!plots::writePng((dir / "preadjustment.png").string(), compare, error))
+            throw RefusedError(error);
+    }
+}
+
+void addSimulateCommand(CLI::App& app, Context& context) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "simulate", "run a scenario headless on the simulated world (summary, record, plots)");
+    cmd->add_option("--scenario", args->scenario, "paper-arc, paper-line or hold")
+        ->required()
+        ->check(CLI::IsMember({"paper-arc", "paper-line", "hold"}));
+    CLI::Option* wind = cmd->add_option("--wind", args->windMPerS, "mean wind speed (m/s)")
+                            ->check(CLI::Range(0.0, 30.0));
+    cmd->add_option("--seed", args->seed, "seed of the plant's differences and noise")
+        ->capture_default_str();
+    cmd->add_flag("--no-preadjust", args->noPreadjust, "start tracking without the preadjustment");
+    cmd->add_option("--planner-delay", args->plannerDelay,
+                    "MIN_S,MAX_S: delay each coarse step's planning at random");
+    cmd->add_option("--out", args->outDir, "output directory")->required();
+    cmd->callback([args, wind, &context] {
+        const Config& config = context.config();
+        const sim::SimSettings settings = sim::loadSimSettings(config.sourcePath);
+        app::ScenarioOptions options;
+        app::parseScenario(args->scenario, options.scenario);
+        if (wind->count() > 0) {
+            options.hasWind = true;
+            options.windMPerS = requireFinite(args->windMPerS, "--wind");
+        }
+        options.seed = args->seed;
+        options.preadjust = !args->noPreadjust;
+        if (!args->plannerDelay.empty()) {
+            const std::vector<double> d = parseNumberList(args->plannerDelay, 2, "--planner-delay");
+            if (d[0] < 0.0 || d[1] < d[0] || d[1] > 60.0)
+                throw UsageError("--planner-delay: need 0 <= MIN <= MAX <= 60 s");
+            options.plannerDelayMinS = d[0];
+            options.plannerDelayMaxS = d[1];
+        }
+        const std::filesystem::path dir(args->outDir);
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        if (ec) throw UsageError("--out: cannot create " + args->outDir + ": " + ec.message());
+        options.recordPath = (dir / "run.sqlite").string();
+
+        app::SimSession session(config, settings, options);
+        const app::RunSummary summary = session.run();
+        std::unique_ptr<app::RunSummary> other;
+        if (options.scenario == app::Scenario::PaperLine) {
+            // Fig. 8 compares the line with and without the preadjustment: run the other one.
+            app::ScenarioOptions otherOptions = options;
+            otherOptions.preadjust = !options.preadjust;
+            otherOptions.recordPath.clear();
+            app::SimSession otherSession(config, settings, otherOptions);
+            other = std::make_unique<app::RunSummary>(otherSession.run());
+        }
+        Json json = summaryJson(summary);
+        if (other) json["other_preadjust_variant"] = summaryJson(*other);
+        std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
+        const app::RunSummary* with = options.preadjust ? &summary : other.get();
+        const app::RunSummary* without = options.preadjust ? other.get() : &summary;
+        writePlots(dir, summary, with, without);
+        printJson(json);
+        if (!summary.completed)
+            throw RefusedError("scenario did not complete: final state " + summary.finalState);
+    });
+}
+
+}  // namespace
+M3_COMMAND(addSimulateCommand)
+}  // namespace m3::cli

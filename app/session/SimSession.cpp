@@ -1,0 +1,395 @@
+#include "app/session/SimSession.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/feed/CabinTarget.hpp"
+#include "core/planner/ThetaPlanner.hpp"
+#include "core/stewart/StewartKinematics.hpp"
+#include "core/trajectory/ArcFeedPath.hpp"
+#include "core/trajectory/HoldFeedPath.hpp"
+#include "core/trajectory/LineFeedPath.hpp"
+#include "core/workspace/ReferencePaths.hpp"
+#include "drivers/sim/plant/PlantParameters.hpp"
+
+namespace m3::app {
+
+namespace {
+
+// The paper's line experiment starts from L X1 = L X0 + (10.81, 1.753, -0.22) mm (its pose
+// vectors' differences carry over unchanged, DESIGN 3.4).
+const Vec3 kPaperLineInitialOffsetM(10.81e-3, 1.753e-3, -0.22e-3);
+constexpr double kPaperWindMPerS = 1.2;  // the paper's arc experiment
+constexpr double kSeriesPeriodS = 0.1;
+constexpr double kInitialPhaseS = 20.0;
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+    return v[k];
+}
+
+}  // namespace
+
+const char* toString(Scenario scenario) {
+    switch (scenario) {
+        case Scenario::PaperArc: return "paper-arc";
+        case Scenario::PaperLine: return "paper-line";
+        case Scenario::Hold: return "hold";
+    }
+    return "?";
+}
+
+bool parseScenario(const std::string& name, Scenario& out) {
+    for (Scenario s : {Scenario::PaperArc, Scenario::PaperLine, Scenario::Hold})
+        if (name == toString(s)) {
+            out = s;
+            return true;
+        }
+    return false;
+}
+
+SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
+                       const ScenarioOptions& options)
+    : config_(config), settings_(settings), options_(options) {
+    settings_.seed = options.seed;
+    settings_.plant.wind.meanSpeedMPerS = options.hasWind ? options.windMPerS : kPaperWindMPerS;
+    plant_ = std::make_unique<sim::Plant>(
+        sim::PlantParameters::draw(config_, settings_.plant, settings_.seed));
+    const double stepS = settings_.plant.timing.stepS;
+    controlPeriodS_ = stepS * std::max(1.0, std::round((1.0 / config_.tracker.rateHz) / stepS));
+
+    // Power up with the winches at the lengths the controller plans for the path's start (the
+    // encoders' zero is calibrated there; the plant's own zero offsets make the truth differ).
+    const FeedTarget start = options_.scenario == Scenario::PaperArc
+                                 ? sampleArc(config_.reflector, ArcPath{}, 1.0).front()
+                                 : feedTargetAt(config_.reflector, zenithFocalPoint(config_.reflector));
+    const CabinTarget cabin = cabinTargetFromFeed(start.positionM, start.axis, config_.stewart,
+                                                  config_.planner.cabinTiltFraction);
+    ThetaPlanner planner(config_, ThetaMethod::Nlopt);
+    ThetaPlanInput in;
+    in.positionM = cabin.positionM;
+    in.psiRad = cabin.psiRad;
+    in.phiRad = cabin.phiRad;
+    ThetaPlanOutput out;
+    if (planner.update(in, out) != ThetaPlanStatus::Ok)
+        throw std::runtime_error(std::string("scenario start infeasible: ") + out.reason);
+    for (int i = 0; i < kCableCount; ++i)
+        startLengthsM_[i] = out.statics.cables[i].unstretchedLengthM;
+    startCabinPose_ << cabin.positionM, cabin.psiRad, cabin.phiRad, out.thetaRad;
+    const StewartGeometry stewart = StewartGeometry::fromConfig(config_.stewart);
+    const sim::PlantSettleResult settled =
+        plant_->settle(startLengthsM_, inverseKinematics(stewart, config_.stewart.homePose), startCabinPose_);
+    if (!settled.ok) throw std::runtime_error(std::string("plant did not settle: ") + settled.reason);
+
+    sim::Plant* plant = plant_.get();
+    world_ = std::make_unique<sim::SimWorld>(
+        *plant_, [plant](double s) { plant->step(s); }, config_, settings_);
+    clock_.advanceTo(world_->timeS());
+    controller_ = std::make_unique<Controller>(config_, world_->cableDrives(),
+                                               world_->stewartController(), world_->poseTracker(), clock_);
+    if (!options_.recordPath.empty())
+        recorder_ = std::make_unique<records::RunRecorder>(
+            options_.recordPath, records::RunHeader::fromConfig(config_, toString(options_.scenario)));
+}
+
+SimSession::~SimSession() {
+    controller_.reset();  // stops the planner worker before the clock goes
+    clock_.interrupt();
+    if (recorder_) recorder_->close();
+}
+
+void SimSession::advance(double durationS) {
+    const auto cycles = static_cast<std::int64_t>(std::llround(durationS / controlPeriodS_));
+    for (std::int64_t c = 0; c < std::max<std::int64_t>(1, cycles); ++c) cycleOnce();
+}
+
+void SimSession::cycleOnce() {
+    world_->advance(controlPeriodS_);
+    clock_.advanceTo(world_->timeS());
+    controller_->cycle();
+    collect();
+}
+
+bool SimSession::bringUp(std::string& reason) {
+    const devices::Result activated = controller_->activateDevices();
+    if (!activated.ok()) {
+        reason = std::string("devices: ") + activated.reason.c_str();
+        return false;
+    }
+    advance(0.1);  // first tracker samples
+    for (OperatorCommand c : {OperatorCommand::Reset, OperatorCommand::Enable, OperatorCommand::Home}) {
+        if (c == OperatorCommand::Reset && controller_->supervisor().state() != SupervisorState::EStop)
+            continue;
+        const CommandResult r = controller_->command(c);
+        if (!r.accepted) {
+            reason = r.reason.c_str();
+            return false;
+        }
+        advance(0.05);
+    }
+    for (double t = 0.0; t < 60.0 && controller_->supervisor().state() != SupervisorState::Homed; t += 0.1)
+        advance(0.1);
+    if (controller_->supervisor().state() != SupervisorState::Homed) {
+        reason = std::string("homing did not finish: state ") + toString(controller_->supervisor().state());
+        return false;
+    }
+    return true;
+}
+
+std::shared_ptr<const FeedPath> SimSession::scenarioPath() const {
+    switch (options_.scenario) {
+        case Scenario::PaperArc: return std::make_shared<ArcFeedPath>(config_.reflector, ArcPath{});
+        case Scenario::Hold:
+            return std::make_shared<HoldFeedPath>(config_.reflector, zenithFocalPoint(config_.reflector),
+                                                  options_.holdDurationS);
+        case Scenario::PaperLine: {
+            // Start where the platform, at the paper's L X1, puts the feed on the cabin as the
+            // tracker sees it now: the initial error the preadjustment must take up is the paper's.
+            const Transform cabin = controller_->snapshot().cabinEstimate;
+            Transform base = Transform::Identity();
+            base.translation() = config_.stewart.baseOriginInCabinM;
+            const Vec3 platformHome = config_.stewart.homePose.head<3>();
+            const Vec3 start = cabin * base * (platformHome + kPaperLineInitialOffsetM);
+            return std::make_shared<LineFeedPath>(config_.reflector, LinePath{}, start);
+        }
+    }
+    return nullptr;
+}
+
+bool SimSession::loadScenarioPath(std::string& reason) {
+    path_ = scenarioPath();
+    ControllerOptions options;
+    options.preadjust = options_.preadjust;
+    options.planner.minDelayS = options_.plannerDelayMinS;
+    options.planner.maxDelayS = options_.plannerDelayMaxS;
+    options.planner.delaySeed = options_.seed;
+    options.planner.hasInitialTheta = true;
+    options.planner.initialThetaRad = startCabinPose_[5];
+    const CommandResult r = controller_->loadPath(path_, options);
+    if (!r.accepted) {
+        reason = r.reason.c_str();
+        return false;
+    }
+    const Vec6 homeLegs = inverseKinematics(controller_->stewart(), config_.stewart.homePose);
+    double atHomeS = 0.0;
+    for (double t = 0.0; t < 60.0; t += 0.1) {
+        advance(0.1);
+        // Commanded to home, and given a second to settle there.
+        const ControllerSnapshot& s = controller_->snapshot();
+        const bool atHome = controller_->supervisor().state() == SupervisorState::Ready &&
+                            (s.legTargetsM - homeLegs).cwiseAbs().maxCoeff() < 1e-6;
+        atHomeS = atHome ? atHomeS + 0.1 : 0.0;
+        if (atHomeS >= 1.0) return true;
+    }
+    reason = std::string("path not ready: state ") + toString(controller_->supervisor().state()) +
+             "; last refusal: " + controller_->snapshot().lastRefusal.c_str();
+    return false;
+}
+
+void SimSession::collect() {
+    const ControllerSnapshot& s = controller_->snapshot();
+    const double now = clock_.nowS();
+
+    // Alarms, as they come.
+    const AlarmLog& log = controller_->supervisor().alarms();
+    while (lastAlarmSequence_ < log.latestSequence()) {
+        const Alarm* alarm = log.find(++lastAlarmSequence_);
+        if (alarm == nullptr) continue;
+        alarms_.emplace_back(alarm->text.c_str());
+        if (recorder_) {
+            records::EventRow row;
+            row.timeS = alarm->timeS;
+            row.kind = records::EventKind::Alarm;
+            row.sequence = alarm->sequence;
+            row.code = static_cast<std::int32_t>(alarm->code);
+            row.severity = static_cast<std::int32_t>(alarm->severity);
+            row.axis = alarm->axis;
+            row.setName(toString(alarm->code));
+            row.setText(alarm->text.view());
+            recorder_->record(row);
+        }
+    }
+    if (s.newPlan) {
+        planMs_.push_back(s.lastPlan.planMs);
+        if (recorder_) {
+            records::PlannerRow row;
+            row.timeS = now;
+            row.coarseIndex = s.lastPlan.index;
+            row.thetaRad = s.lastPlan.thetaRad;
+            row.planMs = s.lastPlan.planMs;
+            row.iterations = s.lastPlan.iterations;
+            row.evaluations = s.lastPlan.evaluations;
+            row.status = static_cast<std::int32_t>(s.lastPlan.status);
+            recorder_->record(row);
+        }
+    }
+    if (s.sync.waitEnded && recorder_) {
+        records::WaitRow row;
+        row.startS = now - s.sync.endedWaitS;
+        row.durationS = s.sync.endedWaitS;
+        row.coarseIndex = s.sync.endedWaitCoarseIndex;
+        recorder_->record(row);
+    }
+    lastSync_ = s.sync;
+
+    const bool tracking = s.state == SupervisorState::Tracking;
+    const bool started = s.state == SupervisorState::Preadjusting || tracking ||
+                         s.state == SupervisorState::Holding;
+    if (started && startS_ < 0.0) startS_ = now;
+    if (!started) return;
+    loopUs_.push_back(s.loopUs);
+
+    // True errors against the simulated world.
+    const sim::PlantSnapshot truth = plant_->snapshot();
+    const Transform cabinTrue = poseToTransform(truth.cabinPose);
+    Transform base = Transform::Identity();
+    base.translation() = config_.stewart.baseOriginInCabinM;
+    const Transform feedTrue = cabinTrue * base * poseToTransform(truth.platformPose);
+    const Vec3 cabinError = truth.cabinPose.head<3>() - s.cabinTarget.head<3>();
+    const Vec3 feedError = feedTrue.translation() - s.desiredFeed.positionM;
+    const double orientationError =
+        std::acos(std::clamp(feedTrue.linear().col(2).dot(s.desiredFeed.axis), -1.0, 1.0));
+
+    if (havePreviousFeed_)
+        maxFeedStepM_ = std::max(maxFeedStepM_, (s.desiredFeed.positionM - previousFeed_).norm());
+    previousFeed_ = s.desiredFeed.positionM;
+    havePreviousFeed_ = true;
+
+    const double sinceStart = now - startS_;
+    if (sinceStart <= kInitialPhaseS) {
+        for (int a = 0; a < 3; ++a) {
+            cabinMin20_[a] = have20_ ? std::min(cabinMin20_[a], cabinError[a]) : cabinError[a];
+            cabinMax20_[a] = have20_ ? std::max(cabinMax20_[a], cabinError[a]) : cabinError[a];
+        }
+        have20_ = true;
+    }
+    if (tracking) {
+        ++samples_;
+        for (int a = 0; a < 3; ++a) {
+            cabinSq_[a] += cabinError[a] * cabinError[a];
+            feedSq_[a] += feedError[a] * feedError[a];
+            cabinPeak_[a] = std::max(cabinPeak_[a], std::abs(cabinError[a]));
+            feedPeak_[a] = std::max(feedPeak_[a], std::abs(feedError[a]));
+        }
+        orientationSq_ += orientationError * orientationError;
+        orientationPeak_ = std::max(orientationPeak_, orientationError);
+        const double worstFeed = feedError.cwiseAbs().maxCoeff();
+        (sinceStart <= kInitialPhaseS ? feedPeakInitial_ : feedPeakSteady_) =
+            std::max(sinceStart <= kInitialPhaseS ? feedPeakInitial_ : feedPeakSteady_, worstFeed);
+    }
+
+    if (recorder_) {
+        records::MeasurementRow m;
+        m.timeS = now;
+        const Vec6 estimate = transformToPose(s.cabinEstimate);
+        for (int k = 0; k < 6; ++k) m.cabinPose[k] = estimate[k];
+        for (int i = 0; i < kLegCount; ++i) m.legLengthM[i] = truth.legLengthM[i];
+        recorder_->record(m);
+        records::ErrorRow e;
+        e.timeS = now;
+        for (int a = 0; a < 3; ++a) {
+            e.cabinErrorM[a] = cabinError[a];
+            e.feedErrorM[a] = feedError[a];
+        }
+        e.feedOrientationErrorRad = orientationError;
+        e.trueError = true;
+        recorder_->record(e);
+        if (s.legsCommanded) {
+            records::CommandRow c;
+            c.timeS = now;
+            for (int i = 0; i < kLegCount; ++i) c.legSetpointM[i] = s.legTargetsM[i];
+            recorder_->record(c);
+        }
+        // A headless run outpaces the writer: let it catch up (never in real time).
+        if (recorder_->pendingRows() > 8192) recorder_->flush();
+    }
+
+    if (now >= nextSeriesS_) {
+        nextSeriesS_ = now + kSeriesPeriodS;
+        series_.timeS.push_back(sinceStart);
+        std::array<double, kCableCount> lengths{};
+        for (int i = 0; i < kCableCount; ++i) lengths[i] = plant_->unstretchedLengthM(i);
+        series_.unstretchedLengthsM.push_back(lengths);
+        series_.thetaDeg.push_back(radToDeg(s.cabinTarget[5]));
+        series_.cabinErrorMm.push_back({1e3 * cabinError.x(), 1e3 * cabinError.y(), 1e3 * cabinError.z()});
+        series_.feedErrorMm.push_back({1e3 * feedError.x(), 1e3 * feedError.y(), 1e3 * feedError.z()});
+    }
+}
+
+RunSummary SimSession::summarise(double wallS) {
+    RunSummary r;
+    r.scenario = toString(options_.scenario);
+    r.finalState = toString(controller_->supervisor().state());
+    r.alarms = alarms_;
+    const double n = static_cast<double>(std::max<std::int64_t>(1, samples_));
+    for (int a = 0; a < 3; ++a) {
+        r.cabinErrorMm[a] = {1e3 * std::sqrt(cabinSq_[a] / n), 1e3 * cabinPeak_[a]};
+        r.feedErrorMm[a] = {1e3 * std::sqrt(feedSq_[a] / n), 1e3 * feedPeak_[a]};
+    }
+    const double arcmin = radToDeg(1.0) * 60.0;
+    r.feedOrientationErrorArcmin = {arcmin * std::sqrt(orientationSq_ / n), arcmin * orientationPeak_};
+    double reduction = 100.0;
+    for (int a = 0; a < 2; ++a)
+        if (cabinPeak_[a] > 0.0) reduction = std::min(reduction, 100.0 * (1.0 - feedPeak_[a] / cabinPeak_[a]));
+    r.cabinReductionPercent = reduction;
+    r.waitCount = lastSync_.waitCount;
+    r.waitTotalS = lastSync_.totalWaitS;
+    r.plannerMsMedian = percentile(planMs_, 0.5);
+    r.plannerMsP99 = percentile(planMs_, 0.99);
+    r.plannerMsMax = planMs_.empty() ? 0.0 : *std::max_element(planMs_.begin(), planMs_.end());
+    r.loopUsMedian = percentile(loopUs_, 0.5);
+    r.loopUsP99 = percentile(loopUs_, 0.99);
+    r.loopUsMax = loopUs_.empty() ? 0.0 : *std::max_element(loopUs_.begin(), loopUs_.end());
+    r.simTimeS = clock_.nowS();
+    r.wallS = wallS;
+    r.maxFeedStepMm = 1e3 * maxFeedStepM_;
+    for (int a = 0; a < 3; ++a)
+        r.cabinPeakToPeakFirst20sMm = std::max(r.cabinPeakToPeakFirst20sMm, 1e3 * (cabinMax20_[a] - cabinMin20_[a]));
+    r.feedPeakInitialMm = 1e3 * feedPeakInitial_;
+    r.feedPeakSteadyMm = 1e3 * feedPeakSteady_;
+    r.preadjustFrom = controller_->preadjustFrom();
+    r.preadjustTo = controller_->preadjustTo();
+    r.series = series_;
+    return r;
+}
+
+RunSummary SimSession::run() {
+    const auto wallStart = std::chrono::steady_clock::now();
+    const auto wall = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    };
+    std::string reason;
+    if (!bringUp(reason) || !loadScenarioPath(reason)) {
+        RunSummary failed = summarise(wall());
+        failed.alarms.push_back(reason);
+        return failed;
+    }
+    const CommandResult started = controller_->command(OperatorCommand::Start);
+    if (!started.accepted) {
+        RunSummary failed = summarise(wall());
+        failed.alarms.emplace_back(started.reason.c_str());
+        return failed;
+    }
+    const double limitS = options_.maxSimTimeS > 0.0
+                              ? options_.maxSimTimeS
+                              : 2.0 * controller_->plan()->nominalDurationS() + 60.0 +
+                                    options_.plannerDelayMaxS * controller_->plan()->coarseCount();
+    const double endS = clock_.nowS() + limitS;
+    while (clock_.nowS() < endS) {
+        cycleOnce();
+        const SupervisorState state = controller_->supervisor().state();
+        if (controller_->snapshot().pathFinished || state == SupervisorState::Fault ||
+            state == SupervisorState::EStop)
+            break;
+    }
+    if (recorder_) recorder_->flush();
+    RunSummary summary = summarise(wall());
+    summary.completed = controller_->snapshot().pathFinished;
+    return summary;
+}
+
+}  // namespace m3::app

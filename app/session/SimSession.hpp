@@ -1,0 +1,145 @@
+#pragma once
+// The whole stack on the simulated world, headless: the plant and its simulated devices, the
+// embedded controller, the run record, and the scenarios of issue 4 (the paper's arc and
+// line, station keeping). Used by `m3ctl simulate`, the scenario tests and, later, the console.
+// This is where concrete drivers are wired to the core (app/ only).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config/Config.hpp"
+#include "core/records/RunRecorder.hpp"
+#include "core/runtime/Clock.hpp"
+#include "core/runtime/Controller.hpp"
+#include "drivers/sim/SimSettings.hpp"
+#include "drivers/sim/SimWorld.hpp"
+#include "drivers/sim/plant/Plant.hpp"
+
+namespace m3::app {
+
+enum class Scenario { PaperArc, PaperLine, Hold };
+const char* toString(Scenario scenario);
+/// "paper-arc", "paper-line", "hold"; false for anything else.
+bool parseScenario(const std::string& name, Scenario& out);
+
+struct ScenarioOptions {
+    Scenario scenario = Scenario::PaperArc;
+    bool hasWind = false;       ///< override the scenario's wind speed
+    double windMPerS = 0.0;
+    std::uint64_t seed = 1;     ///< the plant's differences and the devices' noise
+    bool preadjust = true;
+    double plannerDelayMinS = 0.0;
+    double plannerDelayMaxS = 0.0;
+    double holdDurationS = 120.0;
+    /// Where run.sqlite goes; empty: no record.
+    std::string recordPath;
+    double maxSimTimeS = 0.0;  ///< 0: the path's nominal duration plus margin
+};
+
+struct AxisStats {
+    double rms = 0.0;
+    double peak = 0.0;
+};
+
+/// Time series kept for the plots (decimated to about 10 Hz).
+struct RunSeries {
+    std::vector<double> timeS;
+    std::vector<std::array<double, kCableCount>> unstretchedLengthsM;
+    std::vector<double> thetaDeg;
+    std::vector<std::array<double, 3>> cabinErrorMm;
+    std::vector<std::array<double, 3>> feedErrorMm;
+};
+
+struct RunSummary {
+    std::string scenario;
+    bool completed = false;          ///< the path's end was reached
+    std::string finalState;
+    std::vector<std::string> alarms;  ///< every alarm's text, in order
+    std::array<AxisStats, 3> cabinErrorMm{};
+    std::array<AxisStats, 3> feedErrorMm{};
+    AxisStats feedOrientationErrorArcmin;
+    double cabinReductionPercent = 0.0;  ///< 1 - feed peak / cabin peak, worst axis
+    int waitCount = 0;
+    double waitTotalS = 0.0;
+    double plannerMsMedian = 0.0, plannerMsP99 = 0.0, plannerMsMax = 0.0;
+    double loopUsMedian = 0.0, loopUsP99 = 0.0, loopUsMax = 0.0;
+    double simTimeS = 0.0;
+    double wallS = 0.0;
+    double maxFeedStepMm = 0.0;  ///< largest jump of the desired feed between cycles
+    /// Peak-to-peak of the cabin error (worst axis) in the first 20 s after start.
+    double cabinPeakToPeakFirst20sMm = 0.0;
+    /// Peak feed error (worst axis) in the first 20 s after start, and after it.
+    double feedPeakInitialMm = 0.0;
+    double feedPeakSteadyMm = 0.0;
+    Vec6 preadjustFrom = Vec6::Zero();
+    Vec6 preadjustTo = Vec6::Zero();
+    RunSeries series;
+};
+
+class SimSession {
+public:
+    SimSession(const Config& config, const sim::SimSettings& settings,
+               const ScenarioOptions& options);
+    ~SimSession();
+
+    /// Bring-up, path, preadjustment, tracking, to the end (or a fault, or the time limit).
+    RunSummary run();
+
+    // Finer control for tests and the console.
+    /// Reset, enable, home, wait for homing; false with the reason on failure.
+    bool bringUp(std::string& reason);
+    /// Builds the scenario's path from where the machine stands and loads it; waits until the
+    /// controller is Ready and the platform at home.
+    bool loadScenarioPath(std::string& reason);
+    /// Advances the world and the controller by `durationS` of simulated time.
+    void advance(double durationS);
+
+    Controller& controller() { return *controller_; }
+    sim::SimWorld& world() { return *world_; }
+    sim::Plant& plant() { return *plant_; }
+    const Config& config() const { return config_; }
+    double timeS() const { return clock_.nowS(); }
+    /// Alarms raised so far (texts).
+    const std::vector<std::string>& alarms() const { return alarms_; }
+
+private:
+    void cycleOnce();
+    void collect();
+    RunSummary summarise(double wallS);
+    std::shared_ptr<const FeedPath> scenarioPath() const;
+
+    Config config_;
+    sim::SimSettings settings_;
+    ScenarioOptions options_;
+    VirtualClock clock_;
+    std::unique_ptr<sim::Plant> plant_;
+    std::unique_ptr<sim::SimWorld> world_;
+    std::unique_ptr<Controller> controller_;
+    std::unique_ptr<records::RunRecorder> recorder_;
+    std::shared_ptr<const FeedPath> path_;
+    double controlPeriodS_ = 1.0 / 330.0;
+    std::array<double, kCableCount> startLengthsM_{};
+    Vec6 startCabinPose_ = Vec6::Zero();
+
+    // Accumulated statistics.
+    std::vector<std::string> alarms_;
+    std::uint64_t lastAlarmSequence_ = 0;
+    double startS_ = -1.0;
+    std::array<double, 3> cabinSq_{}, feedSq_{};
+    std::array<double, 3> cabinPeak_{}, feedPeak_{};
+    double orientationSq_ = 0.0, orientationPeak_ = 0.0;
+    std::int64_t samples_ = 0;
+    std::array<double, 3> cabinMin20_{}, cabinMax20_{};
+    bool have20_ = false;
+    double feedPeakInitial_ = 0.0, feedPeakSteady_ = 0.0;
+    std::vector<double> loopUs_;
+    std::vector<double> planMs_;
+    bool havePreviousFeed_ = false;
+    Vec3 previousFeed_ = Vec3::Zero();
+    double maxFeedStepM_ = 0.0;
+    double nextSeriesS_ = 0.0;
+    RunSeries series_;
+    SyncOutput lastSync_;
+};
+
+}  // namespace m3::app

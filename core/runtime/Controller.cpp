@@ -1,0 +1,498 @@
+#include "core/runtime/Controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/feed/FeedOrientation.hpp"
+#include "core/stewart/StewartKinematics.hpp"
+
+namespace m3 {
+
+namespace {
+
+// Leg moves the controller makes on its own (going home, the preadjustment's fastest form)
+// stay this far inside the actuators' speed and acceleration limits.
+constexpr double kLegRateMargin = 0.9;
+// Speed of the positioning move to the home pose after homing.
+constexpr double kPositioningSpeedMPerS = 0.02;
+
+std::array<devices::PulseQuantiser, kCableCount> makeQuantisers(const devices::CableUnits& units) {
+    return {devices::PulseQuantiser(units), devices::PulseQuantiser(units),
+            devices::PulseQuantiser(units), devices::PulseQuantiser(units),
+            devices::PulseQuantiser(units), devices::PulseQuantiser(units)};
+}
+
+// Difference of two pose vectors (translation and small X-Y-Z angles), for offsets that are
+// applied to a pose and decay to zero.
+Vec6 poseOffset(const Vec6& to, const Vec6& from) { return to - from; }
+
+template <typename... Args>
+SafetyText formatted(const char* pattern, Args... args) {
+    SafetyText text;
+    text.format(pattern, args...);
+    return text;
+}
+
+}  // namespace
+
+Controller::Controller(const Config& config, devices::CableDrives& drives,
+                       devices::StewartController& legs, devices::PoseTracker& tracker,
+                       Clock& clock)
+    : config_(config),
+      drives_(drives),
+      legs_(legs),
+      tracker_(tracker),
+      clock_(clock),
+      stewart_(StewartGeometry::fromConfig(config.stewart)),
+      cableUnits_(config.winch),
+      legUnits_(config.stewart),
+      supervisor_(SafetyLimits::fromConfig(config)),
+      estimator_(CabinEstimatorSettings::fromConfig(config)),
+      quantisers_(makeQuantisers(cableUnits_)) {
+    baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
+    lastCycleS_ = clock.nowS();
+}
+
+Controller::~Controller() {
+    if (worker_) worker_->stop();
+}
+
+devices::Result Controller::activateDevices() {
+    devices::Device* devices[] = {&drives_, &legs_, &tracker_};
+    for (devices::Device* device : devices) {
+        if (device->status().state == devices::LifecycleState::Unconfigured) {
+            const devices::Result r = device->configure();
+            if (!r.ok()) return r;
+        }
+        if (device->status().state == devices::LifecycleState::Inactive) {
+            const devices::Result r = device->activate();
+            if (!r.ok()) return r;
+        }
+    }
+    return devices::Result::success();
+}
+
+void Controller::refuse(const SafetyText& reason) { snapshot_.lastRefusal = reason; }
+
+CommandResult Controller::command(OperatorCommand command) {
+    const double now = clock_.nowS();
+    CommandResult result = supervisor_.command(command, now);
+    if (!result.accepted) {
+        refuse(result.reason);
+        return result;
+    }
+    switch (command) {
+        case OperatorCommand::Enable: {
+            const devices::Result r = legs_.enable();
+            if (!r.ok()) refuse(formatted("enable: %s", r.reason.c_str()));
+            break;
+        }
+        case OperatorCommand::Disable:
+        case OperatorCommand::EStop:
+            drives_.stop();
+            legs_.disable();
+            if (worker_ && command == OperatorCommand::EStop) worker_->stop();
+            break;
+        case OperatorCommand::Home: {
+            worker_.reset();
+            plan_.reset();
+            sync_.reset();
+            const devices::Result legsHome = legs_.home();
+            const devices::Result drivesHome = drives_.home();
+            if (!legsHome.ok()) refuse(formatted("home: %s", legsHome.reason.c_str()));
+            if (!drivesHome.ok()) refuse(formatted("home: %s", drivesHome.reason.c_str()));
+            homingRequested_ = true;
+            haveLegTargets_ = false;
+            for (auto& q : quantisers_) q.reset();
+            commandedCoarse_ = 0;
+            arrivedIndex_ = -1;
+            break;
+        }
+        case OperatorCommand::Start:
+            beginPreadjust(now);
+            break;
+        case OperatorCommand::Hold:
+            drives_.stop();
+            break;
+        case OperatorCommand::Resume:
+            break;
+        case OperatorCommand::Abort:
+            drives_.stop();
+            if (worker_) worker_->stop();
+            worker_.reset();
+            sync_.reset();
+            plan_.reset();
+            preadjusting_ = false;
+            break;
+        case OperatorCommand::Reset: {
+            devices::Device* devices[] = {&drives_, &legs_, &tracker_};
+            for (devices::Device* device : devices)
+                if (device->status().state == devices::LifecycleState::Error) device->reset();
+            activateDevices();
+            break;
+        }
+    }
+    return result;
+}
+
+CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
+                                   const ControllerOptions& options) {
+    CommandResult result;
+    result.before = result.after = supervisor_.state();
+    if (supervisor_.state() != SupervisorState::Homed &&
+        supervisor_.state() != SupervisorState::Ready) {
+        result.reason.format("load path refused: state %s (homed or ready needed)",
+                             toString(supervisor_.state()));
+        refuse(result.reason);
+        return result;
+    }
+    if (!path) {
+        result.reason.format("load path refused: no path");
+        refuse(result.reason);
+        return result;
+    }
+    options_ = options;
+    if (worker_) worker_->stop();
+    worker_.reset();
+    plan_ = std::make_unique<ViaPointPlan>(std::move(path), config_, options.via);
+    sync_ = std::make_unique<JudgeAndWait>(*plan_);
+    worker_ = std::make_unique<MacroPlanWorker>(config_, *plan_, clock_, options.planner);
+    plannedThrough_ = -1;
+    planFailed_ = false;
+    commandedCoarse_ = 0;
+    arrivedIndex_ = -1;
+    for (auto& q : quantisers_) q.reset();
+    worker_->start();
+    result.accepted = true;
+    return result;
+}
+
+const CoarsePlan* Controller::planAt(int index) const {
+    if (index < 0 || index > plannedThrough_) return nullptr;
+    const CoarsePlan& p = plans_[static_cast<std::size_t>(index) % plans_.size()];
+    return p.index == index ? &p : nullptr;
+}
+
+void Controller::readDevices(double nowS) {
+    devices::PoseSample sample;
+    if (tracker_.latest(sample).ok() && (!haveTrackerSample_ || sample.sequence != lastTrackerSequence_)) {
+        haveTrackerSample_ = true;
+        lastTrackerSequence_ = sample.sequence;
+        trackerSample_ = sample;
+        if (sample.lock == devices::TrackerLock::Locked)
+            estimator_.update(TrackerSample::fromDevice(sample));
+    }
+    drives_.read(drivesFeedback_);
+    if (legs_.read(legsFeedback_).ok()) {
+        const double dt = nowS - lastCycleS_;
+        for (int i = 0; i < kLegCount; ++i)
+            measuredLegsM_[i] = legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[i]);
+        // Homing moves the zero: the lengths jump, the legs did not.
+        const bool zeroMoved = legsFeedback_.homing != previousHoming_;
+        previousHoming_ = legsFeedback_.homing;
+        if (zeroMoved) legSpeedsMPerS_.setZero();
+        if (!firstCycle_ && dt > 0.0 && !zeroMoved) {
+            // First-order filter of the finite difference: encoder steps are 0.6 µm.
+            const Vec6 raw = (measuredLegsM_ - previousLegsM_) / dt;
+            legSpeedsMPerS_ += std::min(1.0, dt / 0.01) * (raw - legSpeedsMPerS_);
+        }
+        previousLegsM_ = measuredLegsM_;
+    }
+}
+
+void Controller::takePlans() {
+    if (!worker_) return;
+    CoarsePlan plan;
+    snapshot_.newPlan = false;
+    while (true) {
+        const PlanPoll poll = worker_->poll(plan);
+        if (poll != PlanPoll::Ready) break;
+        plans_[static_cast<std::size_t>(plan.index) % plans_.size()] = plan;
+        snapshot_.lastPlan = plan;
+        snapshot_.newPlan = true;
+        if (plan.status != ThetaPlanStatus::Ok) {
+            planFailed_ = true;
+            refuse(formatted("planner: coarse point %d infeasible: %s", plan.index, plan.reason));
+            break;
+        }
+        plannedThrough_ = plan.index;
+        if (plan.index == 0) {
+            // N_0: the winch encoders' zero stands for the lengths at homing, which the
+            // session calibrates to N_0's planned lengths; nothing to move.
+            targetPulses_[0].fill(0);
+            for (int i = 0; i < kCableCount; ++i)
+                targetPulses_[0][i] = drivesFeedback_.encoderCounts[i];
+            supervisor_.notify(SupervisorEvent::PathLoaded, clock_.nowS());
+        }
+    }
+}
+
+void Controller::updateArrival() {
+    if (plannedThrough_ < 0) return;
+    const auto& target = targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
+    const double tolPulses = cableUnits_.pulsesFromMetres(options_.winchArrivalToleranceM);
+    bool arrived = true;
+    for (int i = 0; i < kCableCount; ++i)
+        if (std::abs(static_cast<double>(drivesFeedback_.encoderCounts[i] - target[i])) > tolPulses)
+            arrived = false;
+    if (arrived) arrivedIndex_ = std::max(arrivedIndex_, commandedCoarse_);
+}
+
+void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
+    const CoarsePlan* from = planAt(coarseIndex - 1);
+    const CoarsePlan* to = planAt(coarseIndex);
+    if (from == nullptr || to == nullptr) return;
+    const auto& previous = targetPulses_[static_cast<std::size_t>(coarseIndex - 1) % targetPulses_.size()];
+    auto& target = targetPulses_[static_cast<std::size_t>(coarseIndex) % targetPulses_.size()];
+    devices::PulseCommand order;
+    const double durationS = plan_->via().stepDurationS();
+    for (int i = 0; i < kCableCount; ++i) {
+        const double deltaM = to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i];
+        const std::int64_t pulses = quantisers_[i].take(deltaM);
+        target[i] = previous[i] + pulses;
+        order.channels[i].pulses = static_cast<std::int32_t>(pulses);
+        order.channels[i].frequencyHz =
+            pulses == 0 ? 0.0 : std::max(1.0, std::abs(static_cast<double>(pulses)) / durationS);
+    }
+    SafetyText reason;
+    if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
+        refuse(reason);
+        return;
+    }
+    const devices::Result r = drives_.command(order);
+    if (!r.ok()) {
+        refuse(formatted("winch command: %s", r.reason.c_str()));
+        return;
+    }
+    commandedCoarse_ = coarseIndex;
+}
+
+bool Controller::computePlatformPose(const FeedTarget& feed, Vec6& poseLocal) {
+    CabinPrediction prediction;
+    if (!estimator_.predict(clock_.nowS() + options_.predictionLeadS, prediction)) return false;
+    snapshot_.haveCabin = true;
+    snapshot_.cabinEstimate = prediction.pose;
+    Transform feedPose = Transform::Identity();
+    feedPose.translation() = feed.positionM;
+    feedPose.linear() = feedRotation(prediction.pose.linear(), feed.positionM, config_.reflector.centreM);
+    snapshot_.desiredFeedRotation = feedPose.linear();
+    poseLocal = platformPoseLocal(prediction.pose, baseInCabin_, feedPose);
+    return poseLocal.allFinite();
+}
+
+void Controller::beginPreadjust(double nowS) {
+    // L X0: where the platform was last commanded (forward kinematics of the leg targets, so
+    // that the first preadjustment command continues the last one); L X1: where the path's
+    // first point needs it at the cabin's present pose.
+    const StewartFkResult fk =
+        forwardKinematics(stewart_, haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_, homePose());
+    preadjustFrom_ = fk.status == StewartFkResult::Status::Ok ? fk.pose : homePose();
+    Vec6 live = homePose();
+    if (plan_) computePlatformPose(plan_->desiredFeedAt(0.0), live);
+    preadjustTo_ = live;
+    PreadjustInput input;
+    input.from = preadjustFrom_;
+    input.to = preadjustTo_;
+    input.lambdaTranslation = options_.lambdaTranslation;
+    input.lambdaRotation = options_.lambdaRotation;
+    if (options_.preadjust) {
+        input.durationS = options_.preadjustDurationS;
+    } else {
+        // Without the preadjustment the platform makes up the error at once, as fast as its
+        // legs allow: the shortest trapezoid whose peak speed and acceleration stay within
+        // the limits (a proxy on the platform's translation; rotation follows the same clock).
+        const double distance = (preadjustTo_.head<3>() - preadjustFrom_.head<3>()).norm();
+        const double vMax = kLegRateMargin * config_.stewart.legMaxSpeedMPerS;
+        const double aMax = kLegRateMargin * config_.stewart.legMaxAccelMPerS2;
+        // Eqs. 6-9: Vm = (1 + lambda) D / t_f and t_at = t_f lambda / (1 + lambda), so the
+        // peak acceleration is (1 + lambda)^2 D / (lambda t_f^2). Rotation enters through the
+        // arc it turns the platform's joint circle by.
+        const double arcM = 0.5 * config_.stewart.platformJointCircleDiameterM *
+                            (preadjustTo_.tail<3>() - preadjustFrom_.tail<3>()).norm();
+        const double d = distance + arcM;
+        const double lambda = input.lambdaTranslation;
+        const double tSpeed = (1.0 + lambda) * d / vMax;
+        const double tAccel = (1.0 + lambda) * std::sqrt(d / (lambda * aMax));
+        input.durationS = std::max({0.05, tSpeed, tAccel});
+    }
+    preadjust_.plan(input);
+    preadjustStartS_ = nowS;
+    preadjusting_ = true;
+    if (!options_.preadjust) {
+        // Tracking starts at once; the platform catches up with the error while the feed moves.
+        supervisor_.notify(SupervisorEvent::PreadjustDone, nowS);
+    }
+}
+
+Vec6 Controller::interpolatedCabinTarget() const {
+    if (!plan_ || !sync_) return Vec6::Zero();
+    const int k = snapshot_.sync.coarseIndex;
+    const CoarsePlan* a = planAt(k);
+    const CoarsePlan* b = planAt(std::min(k + 1, plan_->stepCount()));
+    if (a == nullptr) return Vec6::Zero();
+    if (b == nullptr) return a->cabinPose;
+    const double within =
+        (snapshot_.sync.fineProgress - plan_->fineIndexOfCoarse(k)) / plan_->finePerStep();
+    return a->cabinPose + std::clamp(within, 0.0, 1.0) * (b->cabinPose - a->cabinPose);
+}
+
+void Controller::streamLegs(const Vec6& requestedM, double nowS) {
+    const double dt = std::max(1e-4, nowS - lastCycleS_);
+    // Setpoint shaping: the request (compensation of the measured cabin motion, tracker noise
+    // included) is followed as closely as the actuators can, within kLegRateMargin of their
+    // speed and acceleration limits, so that a noisy cycle never asks for the impossible.
+    Vec6 lengthsM = requestedM;
+    if (haveLegTargets_ && requestedM.allFinite()) {
+        const double vMax = kLegRateMargin * config_.stewart.legMaxSpeedMPerS;
+        const double dvMax = kLegRateMargin * config_.stewart.legMaxAccelMPerS2 * dt;
+        for (int i = 0; i < kLegCount; ++i) {
+            const double wanted = (requestedM[i] - lastLegTargetsM_[i]) / dt;
+            const double v = std::clamp(std::clamp(wanted, lastLegSpeedsMPerS_[i] - dvMax,
+                                                   lastLegSpeedsMPerS_[i] + dvMax),
+                                        -vMax, vMax);
+            lengthsM[i] = lastLegTargetsM_[i] + v * dt;
+        }
+    }
+    GateResult gate;
+    if (!supervisor_.gateLegLengths(lengthsM, nowS, gate)) {
+        refuse(gate.reason);
+        return;
+    }
+    devices::LegSetpoints setpoints;
+    setpoints.timeS = nowS;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double velocity = haveLegTargets_ ? (gate.legLengthsM[i] - lastLegTargetsM_[i]) / dt : 0.0;
+        setpoints.axes[i].positionCounts = legUnits_.countsFromLength(gate.legLengthsM[i]);
+        setpoints.axes[i].velocityCountsPerS = velocity * legUnits_.countsPerMetre();
+    }
+    const devices::Result r = legs_.stream(setpoints);
+    if (!r.ok()) {
+        refuse(formatted("leg stream: %s", r.reason.c_str()));
+        return;
+    }
+    lastLegSpeedsMPerS_ = haveLegTargets_ ? Vec6((gate.legLengthsM - lastLegTargetsM_) / dt) : Vec6::Zero();
+    lastLegTargetsM_ = gate.legLengthsM;
+    haveLegTargets_ = true;
+    snapshot_.legTargetsM = gate.legLengthsM;
+    snapshot_.legsCommanded = true;
+}
+
+void Controller::cycle() {
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double now = clock_.nowS();
+    const double dt = firstCycle_ ? 0.0 : std::max(0.0, now - lastCycleS_);
+    snapshot_.legsCommanded = false;
+    readDevices(now);
+    takePlans();
+    updateArrival();
+
+    // Homing completes when the legs report it (the winches home at once).
+    if (homingRequested_ && legsFeedback_.homing == devices::HomingState::Homed &&
+        supervisor_.state() == SupervisorState::Enabled) {
+        supervisor_.notify(SupervisorEvent::HomingDone, now);
+        homingRequested_ = false;
+    }
+
+    // Safety inputs.
+    SafetyInputs in;
+    const TrackerHealth health = estimator_.health(now);
+    in.trackerLocked = health.locked;
+    in.trackerAgeS = health.ageS;
+    in.trackerRepeatedSamples = health.repeatedSamples;
+    CabinPrediction now_;
+    if (estimator_.predict(now, now_)) in.cabinPose = transformToPose(now_.pose);
+    const CoarsePlan* current = planAt(std::max(0, snapshot_.sync.coarseIndex));
+    for (int i = 0; i < kCableCount; ++i) {
+        in.cableTensionN[i] = current != nullptr ? current->tensionCabinN[i]
+                                                 : 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
+        const auto& target = targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
+        const double lagPulses = plannedThrough_ >= 0
+                                     ? static_cast<double>(target[i] - drivesFeedback_.pendingPulses[i] -
+                                                           drivesFeedback_.encoderCounts[i])
+                                     : 0.0;
+        in.winchFollowingErrorM[i] = cableUnits_.metresFromPulses(lagPulses);
+        in.winchFaultBits[i] = drivesFeedback_.channelFaults[i];
+    }
+    // Before homing the encoders count from wherever the legs powered up: their lengths are
+    // unknown, and the stroke check waits for the zero (mid-stroke stands in for "unknown").
+    const bool legsHomed = legsFeedback_.homing == devices::HomingState::Homed;
+    in.legLengthsM = legsHomed ? measuredLegsM_ : Vec6::Constant(0.5 * (stewart_.legMinM + stewart_.legMaxM));
+    in.legSpeedsMPerS = legsHomed ? legSpeedsMPerS_ : Vec6::Zero();
+    in.legFollowingErrorM = haveLegTargets_ ? Vec6(lastLegTargetsM_ - measuredLegsM_) : Vec6::Zero();
+    for (int i = 0; i < kLegCount; ++i) in.legFaultBits[i] = legsFeedback_.axisFaults[i];
+
+    const SupervisorState before = supervisor_.state();
+    SafetyVerdict verdict;
+    supervisor_.check(in, now, verdict);
+    if (before != verdict.state) {
+        if (!verdict.allowWinchMotion) drives_.stop();
+        if (!verdict.drivesEnabled) legs_.disable();
+    }
+
+    // Judge and wait: the feed's clock runs only while tracking.
+    if (sync_) {
+        MacroProgress progress;
+        progress.dtS = verdict.holdFeed ? 0.0 : dt;
+        progress.plannedThroughIndex = plannedThrough_;
+        progress.arrivedIndex = arrivedIndex_;
+        sync_->update(progress, snapshot_.sync);
+        const int k = snapshot_.sync.coarseIndex;
+        const bool leftK = snapshot_.sync.fineProgress > plan_->fineIndexOfCoarse(k) + 1e-9;
+        if (verdict.allowWinchMotion && leftK && commandedCoarse_ < k + 1 && k + 1 <= plannedThrough_)
+            commandWinchesTowards(k + 1, now);
+        if (worker_) worker_->advance(k);
+        if (snapshot_.sync.status == SyncStatus::Finished && before == SupervisorState::Tracking) {
+            supervisor_.notify(SupervisorEvent::PathDone, now);
+            snapshot_.pathFinished = true;
+        }
+        snapshot_.desiredFeed = snapshot_.sync.desiredFeed;
+    }
+
+    // The platform: live compensation, less the part of the initial error the preadjustment
+    // has not yet taken up.
+    const SupervisorState state = supervisor_.state();
+    Vec6 pose = homePose();
+    bool havePose = false;
+    if (sync_ && (state == SupervisorState::Preadjusting || state == SupervisorState::Tracking ||
+                  state == SupervisorState::Holding)) {
+        havePose = computePlatformPose(snapshot_.desiredFeed, pose);
+        if (havePose && preadjusting_) {
+            const double elapsed = now - preadjustStartS_;
+            if (elapsed >= preadjust_.input().durationS) {
+                preadjusting_ = false;
+                if (state == SupervisorState::Preadjusting)
+                    supervisor_.notify(SupervisorEvent::PreadjustDone, now);
+            } else {
+                pose -= poseOffset(preadjustTo_, preadjust_.sample(elapsed));
+            }
+        }
+    } else if (state == SupervisorState::Homed || state == SupervisorState::Ready) {
+        // Positioning move to the home pose after homing, at a gentle leg speed.
+        const Vec6 homeLegs = inverseKinematics(stewart_, homePose());
+        const Vec6 from = haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_;
+        const double step = kPositioningSpeedMPerS * std::max(dt, 1e-4);
+        Vec6 next = from + (homeLegs - from).cwiseMax(-step).cwiseMin(step);
+        if (verdict.allowLegMotion && (homeLegs - from).cwiseAbs().maxCoeff() > 1e-7)
+            streamLegs(next, now);
+    }
+    if (havePose && verdict.allowLegMotion) {
+        snapshot_.platformPose = pose;
+        streamLegs(inverseKinematics(stewart_, pose), now);
+    }
+
+    if (!snapshot_.legsCommanded) lastLegSpeedsMPerS_.setZero();  // the legs hold still
+    snapshot_.timeS = now;
+    snapshot_.state = supervisor_.state();
+    snapshot_.cabinTarget = interpolatedCabinTarget();
+    snapshot_.plannedThroughIndex = plannedThrough_;
+    snapshot_.arrivedIndex = arrivedIndex_;
+    snapshot_.commandedCoarseIndex = commandedCoarse_;
+    snapshot_.latestAlarmSequence = verdict.latestAlarmSequence;
+    lastCycleS_ = now;
+    firstCycle_ = false;
+    snapshot_.loopUs =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wallStart).count();
+}
+
+}  // namespace m3

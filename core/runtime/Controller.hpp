@@ -1,0 +1,175 @@
+#pragma once
+// The embedded controller (issue 4, DESIGN §3.6-3.9): one control cycle per tracker sample.
+//
+//   tracker sample -> cabin estimator (predicts over the latency, rejects outliers)
+//   plans from the macro worker (theta, cable lengths per coarse via point)
+//   judge and wait -> desired feed (position, axis) at this instant
+//   feed frame (eq. 3-4 as DESIGN 3.5 reads it) -> platform pose in the local frame
+//   (preadjustment offset while preadjusting) -> Stewart IK -> supervisor gate -> legs
+//   winches: when the feed leaves synchronised point N_k, the pulses that take every cable
+//   from N_k's to N_{k+1}'s unstretched length, spread over the nominal step duration
+//   supervisor: operator commands, limits, alarms; nothing reaches an actuator past its gates
+//
+// The macro stage is open loop, as in the paper: the winches follow the planned lengths.
+//
+// cycle() neither allocates nor blocks (the planner runs on its own thread; results arrive
+// through a lock-free queue). start() allocates (it builds the plan and the worker).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "core/config/Config.hpp"
+#include "core/devices/CableDrives.hpp"
+#include "core/devices/DeviceUnits.hpp"
+#include "core/devices/PoseTracker.hpp"
+#include "core/devices/StewartController.hpp"
+#include "core/preadjust/PreadjustProfile.hpp"
+#include "core/runtime/CabinEstimator.hpp"
+#include "core/runtime/Clock.hpp"
+#include "core/runtime/JudgeAndWait.hpp"
+#include "core/runtime/MacroPlanWorker.hpp"
+#include "core/runtime/Supervisor.hpp"
+#include "core/stewart/StewartGeometry.hpp"
+#include "core/trajectory/ViaPointPlan.hpp"
+
+namespace m3 {
+
+struct ControllerOptions {
+    ViaPointConfig via;
+    MacroPlanWorkerConfig planner;
+    bool preadjust = true;              ///< eqs. 6-10 before tracking (off: the fastest move)
+    double preadjustDurationS = 10.0;   ///< t_f
+    double lambdaTranslation = 0.5;     ///< lambda1
+    double lambdaRotation = 0.5;        ///< lambda2
+    double winchArrivalToleranceM = 0.002;  ///< "arrived at N_k" per cable
+    /// Predict the cabin this far beyond now: the legs' response delay.
+    double predictionLeadS = 0.003;
+};
+
+/// What the console, the records and the scenario tests see of one cycle.
+struct ControllerSnapshot {
+    double timeS = 0.0;
+    SupervisorState state = SupervisorState::EStop;
+    SyncOutput sync;
+    bool haveCabin = false;
+    Transform cabinEstimate = Transform::Identity();  ///< predicted cabin frame (global)
+    Vec6 cabinTarget = Vec6::Zero();  ///< planned cabin pose at the feed's progress
+    FeedTarget desiredFeed;
+    Mat3 desiredFeedRotation = Mat3::Identity();
+    Vec6 platformPose = Vec6::Zero();  ///< commanded, local frame
+    Vec6 legTargetsM = Vec6::Zero();
+    bool legsCommanded = false;
+    int plannedThroughIndex = -1;
+    int arrivedIndex = -1;
+    int commandedCoarseIndex = 0;
+    CoarsePlan lastPlan;      ///< newest plan received
+    bool newPlan = false;     ///< lastPlan arrived this cycle
+    double loopUs = 0.0;      ///< wall time of this cycle's computation
+    SafetyText lastRefusal;   ///< the newest refusal (command, gate), for the console
+    std::uint64_t latestAlarmSequence = 0;
+    bool pathFinished = false;
+};
+
+class Controller {
+public:
+    /// The devices and the clock must outlive the controller.
+    Controller(const Config& config, devices::CableDrives& drives,
+               devices::StewartController& legs, devices::PoseTracker& tracker, Clock& clock);
+    ~Controller();
+    Controller(const Controller&) = delete;
+    Controller& operator=(const Controller&) = delete;
+
+    /// Configure and activate the devices (Unconfigured -> Active). Refusal carries the reason.
+    devices::Result activateDevices();
+
+    /// Operator commands (enable, home, start, hold, resume, abort, e-stop, reset) through the
+    /// supervisor; home also homes the devices, start begins the preadjustment.
+    CommandResult command(OperatorCommand command);
+
+    /// Loads a path (Homed or Ready): builds the via points, starts the planner worker and
+    /// records the cable lengths the winch encoders' zero stands for (the lengths of N_0 as
+    /// planned, where the winches were homed). Refused with the reason otherwise.
+    CommandResult loadPath(std::shared_ptr<const FeedPath> path, const ControllerOptions& options);
+
+    /// One control cycle at clock time now.
+    void cycle();
+
+    const ControllerSnapshot& snapshot() const { return snapshot_; }
+    const Supervisor& supervisor() const { return supervisor_; }
+    const ViaPointPlan* plan() const { return plan_.get(); }
+    const StewartGeometry& stewart() const { return stewart_; }
+    /// Pose of the platform at home in the local frame (the paper's L X0 read as DESIGN 3.4).
+    const Vec6& homePose() const { return config_.stewart.homePose; }
+    /// L X0 and L X1 of the last preadjustment, and its parameters.
+    const PreadjustProfile& preadjustProfile() const { return preadjust_; }
+    const Vec6& preadjustFrom() const { return preadjustFrom_; }
+    const Vec6& preadjustTo() const { return preadjustTo_; }
+
+private:
+    void readDevices(double nowS);
+    void takePlans();
+    void updateArrival();
+    void commandWinchesTowards(int coarseIndex, double nowS);
+    bool computePlatformPose(const FeedTarget& feed, Vec6& poseLocal);
+    void streamLegs(const Vec6& lengthsM, double nowS);
+    void holdLegs(double nowS);
+    void beginPreadjust(double nowS);
+    Vec6 interpolatedCabinTarget() const;
+    const CoarsePlan* planAt(int index) const;
+    void refuse(const SafetyText& reason);
+
+    Config config_;
+    devices::CableDrives& drives_;
+    devices::StewartController& legs_;
+    devices::PoseTracker& tracker_;
+    Clock& clock_;
+    StewartGeometry stewart_;
+    Transform baseInCabin_ = Transform::Identity();
+    devices::CableUnits cableUnits_;
+    devices::LegUnits legUnits_;
+    Supervisor supervisor_;
+    CabinEstimator estimator_;
+    ControllerOptions options_;
+
+    std::unique_ptr<ViaPointPlan> plan_;
+    std::unique_ptr<JudgeAndWait> sync_;
+    std::unique_ptr<MacroPlanWorker> worker_;
+    std::array<CoarsePlan, MacroPlanWorker::kQueueCapacity> plans_{};  ///< by index % capacity
+    int plannedThrough_ = -1;
+    bool planFailed_ = false;
+
+    // Winches: pulses issued per cable since homing, and the totals at each commanded point.
+    std::array<devices::PulseQuantiser, kCableCount> quantisers_;
+    std::array<std::array<std::int64_t, kCableCount>, MacroPlanWorker::kQueueCapacity>
+        targetPulses_{};  ///< by coarse index % capacity
+    int commandedCoarse_ = 0;
+    int arrivedIndex_ = -1;
+
+    // Latest device data.
+    devices::PoseSample trackerSample_;
+    std::uint64_t lastTrackerSequence_ = 0;
+    bool haveTrackerSample_ = false;
+    devices::CableDrivesFeedback drivesFeedback_;
+    devices::StewartFeedback legsFeedback_;
+    devices::HomingState previousHoming_ = devices::HomingState::NotHomed;
+    Vec6 measuredLegsM_ = Vec6::Zero();
+    Vec6 previousLegsM_ = Vec6::Zero();
+    Vec6 legSpeedsMPerS_ = Vec6::Zero();
+    Vec6 lastLegTargetsM_ = Vec6::Zero();
+    Vec6 lastLegSpeedsMPerS_ = Vec6::Zero();
+    bool haveLegTargets_ = false;
+
+    // Preadjustment.
+    PreadjustProfile preadjust_;
+    Vec6 preadjustFrom_ = Vec6::Zero();
+    Vec6 preadjustTo_ = Vec6::Zero();
+    double preadjustStartS_ = 0.0;
+    bool preadjusting_ = false;
+
+    bool homingRequested_ = false;
+    double lastCycleS_ = 0.0;
+    bool firstCycle_ = true;
+    ControllerSnapshot snapshot_;
+};
+
+}  // namespace m3

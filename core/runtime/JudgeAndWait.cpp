@@ -1,0 +1,155 @@
+#include "core/runtime/JudgeAndWait.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace m3 {
+
+const char* toString(SyncStatus status) {
+    switch (status) {
+        case SyncStatus::Moving:
+            return "moving";
+        case SyncStatus::Waiting:
+            return "waiting";
+        case SyncStatus::Finished:
+            return "finished";
+        case SyncStatus::InvalidInput:
+            return "invalid input";
+    }
+    return "?";
+}
+
+const char* toString(WaitCause cause) {
+    switch (cause) {
+        case WaitCause::None:
+            return "none";
+        case WaitCause::PlanNotReady:
+            return "plan of the next synchronised point not ready";
+        case WaitCause::WinchesNotArrived:
+            return "winches not yet at the synchronised point";
+    }
+    return "?";
+}
+
+JudgeAndWait::JudgeAndWait(ViaPointPlan plan) : plan_(std::move(plan)) {}
+
+void JudgeAndWait::reset() {
+    state_ = State{};
+}
+
+WaitCause JudgeAndWait::causeAt(int coarseIndex, int stepCount, const MacroProgress& macro) {
+    if (coarseIndex < stepCount && macro.plannedThroughIndex < coarseIndex + 1)
+        return WaitCause::PlanNotReady;
+    if (macro.arrivedIndex < coarseIndex) return WaitCause::WinchesNotArrived;
+    return WaitCause::None;
+}
+
+bool JudgeAndWait::mayLeave(int coarseIndex, int stepCount, const MacroProgress& macro) {
+    return causeAt(coarseIndex, stepCount, macro) == WaitCause::None;
+}
+
+void JudgeAndWait::beginOrContinueWait(int coarseIndex, WaitCause cause, double heldS) {
+    if (!state_.waiting) {
+        state_.waiting = true;
+        ++state_.waitCount;
+        state_.waitCoarseIndex = coarseIndex;
+        state_.currentWaitS = 0.0;
+    }
+    state_.cause = cause;
+    state_.currentWaitS += heldS;
+    state_.totalWaitS += heldS;
+    state_.longestWaitS = std::max(state_.longestWaitS, state_.currentWaitS);
+}
+
+void JudgeAndWait::endWait() {
+    if (!state_.waiting) return;
+    state_.waitEnded = true;
+    state_.endedWaitCoarseIndex = state_.waitCoarseIndex;
+    state_.endedWaitS = state_.currentWaitS;
+    state_.waiting = false;
+    state_.cause = WaitCause::None;
+    state_.waitCoarseIndex = -1;
+    state_.currentWaitS = 0.0;
+}
+
+SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) {
+    if (!std::isfinite(input.dtS) || input.dtS < 0.0) {
+        fill(SyncStatus::InvalidInput, output);
+        return SyncStatus::InvalidInput;
+    }
+    state_.waitEnded = false;
+    state_.elapsedS += input.dtS;
+    const int perStep = plan_.finePerStep();
+    const int steps = plan_.stepCount();
+    const int last = plan_.lastFineIndex();
+    const double periodS = plan_.finePeriodS();
+
+    double remaining = input.dtS / periodS;  // fine intervals this cycle may still cover
+    bool held = false;
+    while (!state_.finished) {
+        if (atSynchronisedPoint()) {
+            const int k = state_.fineIndex / perStep;
+            const WaitCause cause = causeAt(k, steps, input);
+            if (cause != WaitCause::None) {
+                beginOrContinueWait(k, cause, remaining * periodS);
+                held = true;
+                break;
+            }
+            if (state_.waiting) {
+                // Released in this cycle: the macro side was seen ready at the cycle's end, so
+                // the whole cycle was held and the feed moves on from the next one.
+                beginOrContinueWait(k, state_.cause, remaining * periodS);
+                endWait();
+                state_.finished = k == steps;
+                break;
+            }
+            if (k == steps) {
+                state_.finished = true;
+                break;
+            }
+        }
+        if (!(remaining > 0.0)) break;
+        const int nextSync = (state_.fineIndex / perStep + 1) * perStep;
+        const double toNextSync = (nextSync - state_.fineIndex) - state_.fraction;
+        if (remaining < toNextSync) {
+            const double total = state_.fraction + remaining;
+            const double whole = std::floor(total);
+            state_.fineIndex += static_cast<int>(whole);
+            state_.fraction = total - whole;
+            if (state_.fineIndex >= nextSync) {  // roundoff at the edge: land on the point
+                state_.fineIndex = nextSync;
+                state_.fraction = 0.0;
+            }
+            break;
+        }
+        state_.fineIndex = std::min(nextSync, last);
+        state_.fraction = 0.0;
+        remaining -= toNextSync;
+    }
+    fill(state_.finished ? SyncStatus::Finished : (held ? SyncStatus::Waiting : SyncStatus::Moving),
+         output);
+    return output.status;
+}
+
+void JudgeAndWait::fill(SyncStatus status, SyncOutput& output) const {
+    const int last = plan_.lastFineIndex();
+    output.status = status;
+    output.fineIndex = state_.fineIndex;
+    output.fineFraction = state_.fraction;
+    output.fineProgress = state_.fineIndex + state_.fraction;
+    output.coarseIndex = state_.fineIndex / plan_.finePerStep();
+    output.pathFraction = last > 0 ? output.fineProgress / last : 1.0;
+    output.desiredFeed = plan_.desiredFeedAt(output.fineProgress);
+    output.waiting = state_.waiting;
+    output.waitCause = state_.cause;
+    output.currentWaitS = state_.currentWaitS;
+    output.waitCount = state_.waitCount;
+    output.totalWaitS = state_.totalWaitS;
+    output.longestWaitS = state_.longestWaitS;
+    output.waitEnded = state_.waitEnded;
+    output.endedWaitCoarseIndex = state_.endedWaitCoarseIndex;
+    output.endedWaitS = state_.endedWaitS;
+    output.elapsedS = state_.elapsedS;
+}
+
+}  // namespace m3

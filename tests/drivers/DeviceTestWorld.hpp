@@ -1,0 +1,70 @@
+#pragma once
+// The simulated devices on the kinematic stand-in plant, with the shipped 50 m configuration,
+// for the device tests.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/config/ConfigLoader.hpp"
+#include "core/devices/DeviceUnits.hpp"
+#include "drivers/sim/SimWorld.hpp"
+#include "tests/drivers/KinematicPlant.hpp"
+
+namespace m3::sim::test {
+
+inline const std::string kFast50mPath =
+    std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml";
+
+inline Config fast50m() {
+    static const Config config = loadConfig(kFast50mPath);
+    return config;
+}
+
+/// Tracker without dropouts unless a test asks for them.
+inline SimSettings quietSettings() {
+    SimSettings s;
+    s.tracker.dropoutProbability = 0.0;
+    return s;
+}
+
+struct TestWorld {
+    explicit TestWorld(const SimSettings& s = quietSettings(), const Config& c = fast50m())
+        : config(c),
+          settings(s),
+          plant((c.stewart.legMinM + c.stewart.legMaxM) / 2),
+          world(
+              plant, [this](double dtS) { plant.step(dtS); }, config, settings) {}
+
+    SimCableDrives& drives() { return world.cableDrives(); }
+    SimStewartController& legs() { return world.stewartController(); }
+    SimPoseTracker& tracker() { return world.poseTracker(); }
+
+    void activateAll() {
+        ASSERT_TRUE(drives().configure().ok());
+        ASSERT_TRUE(drives().activate().ok());
+        ASSERT_TRUE(legs().configure().ok());
+        ASSERT_TRUE(legs().activate().ok());
+        ASSERT_TRUE(tracker().configure().ok());
+        ASSERT_TRUE(tracker().activate().ok());
+    }
+
+    /// Enables and homes the legs (advancing the world until homed).
+    void homeLegs() {
+        ASSERT_TRUE(legs().enable().ok());
+        ASSERT_TRUE(legs().home().ok());
+        devices::StewartFeedback f;
+        for (int k = 0; k < 20000; ++k) {
+            world.step();
+            ASSERT_TRUE(legs().read(f).ok());
+            if (f.homing == devices::HomingState::Homed) return;
+        }
+        FAIL() << "homing did not finish in 20 s";
+    }
+
+    Config config;
+    SimSettings settings;
+    KinematicPlant plant;
+    SimWorld world;
+};
+
+}  // namespace m3::sim::test
