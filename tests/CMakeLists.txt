@@ -23,3 +23,4 @@ endforeach()
 
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(integration)

@@ -149,7 +149,8 @@ std::shared_ptr<const FeedPath> SimSession::scenarioPath() const {
         case Scenario::PaperLine: {
             // Start where the platform, at the paper's L X1, puts the feed on the cabin as the
             // tracker sees it now: the initial error the preadjustment must take up is the paper's.
-            const Transform cabin = controller_->snapshot().cabinEstimate;
+            Transform cabin = Transform::Identity();
+            if (!controller_->measuredCabin(cabin)) return nullptr;
             Transform base = Transform::Identity();
             base.translation() = config_.stewart.baseOriginInCabinM;
             const Vec3 platformHome = config_.stewart.homePose.head<3>();

@@ -107,21 +107,21 @@ enum class DeviceImplementation { Simulator, Hardware };
 /// The pulse distribution card and the six winch servo drives behind it.
 struct CableDrivesConfig {
     DeviceImplementation implementation = DeviceImplementation::Simulator;
-    double channelMaxFrequencyHz = 500e3;       ///< card's output limit per channel (estimate)
-    double followingErrorLimitPulses = 12500.0; ///< drive alarm: shaft this far behind (5 turns)
-    double overloadFactor = 1.5;                ///< overload alarm above rated torque x this ...
-    double overloadTimeS = 0.5;                 ///< ... sustained this long
+    double channelMaxFrequencyHz = 500e3;        ///< card's output limit per channel (estimate)
+    double followingErrorLimitPulses = 12500.0;  ///< drive alarm: shaft this far behind (5 turns)
+    double overloadFactor = 1.5;                 ///< overload alarm above rated torque x this ...
+    double overloadTimeS = 0.5;                  ///< ... sustained this long
 };
 
 /// The networked motion controller of the six legs.
 struct StewartControllerConfig {
     DeviceImplementation implementation = DeviceImplementation::Simulator;
-    double updateRateHz = 1000.0;         ///< servo/trajectory update of the controller
-    double followingErrorLimitM = 0.002;  ///< |reference - length| above this trips all axes
-    double overloadFactor = 1.0;          ///< overload above leg_max_force_N x this ...
-    double overloadTimeS = 0.1;           ///< ... sustained this long
-    double streamTimeoutS = 0.05;         ///< no setpoint for this long: hold and flag
-    double homingSpeedMPerS = 0.02;       ///< speed towards the retracted end switch
+    double updateRateHz = 1000.0;           ///< servo/trajectory update of the controller
+    double followingErrorLimitM = 0.002;    ///< |reference - length| above this trips all axes
+    double overloadFactor = 1.0;            ///< overload above leg_max_force_N x this ...
+    double overloadTimeS = 0.1;             ///< ... sustained this long
+    double streamTimeoutS = 0.05;           ///< no setpoint for this long: hold and flag
+    double homingSpeedMPerS = 0.02;         ///< speed towards the retracted end switch
     std::string address = "192.168.10.20";  ///< hardware only
     int port = 5001;                        ///< hardware only
 };

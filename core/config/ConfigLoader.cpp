@@ -86,7 +86,8 @@ std::vector<std::string> childKeys(const std::string& path) {
             continue;
         }
         const std::string prefix = path.empty() ? std::string() : path + ".";
-        if (key.empty() || key.size() <= prefix.size() || key.compare(0, prefix.size(), prefix) != 0)
+        if (key.empty() || key.size() <= prefix.size() ||
+            key.compare(0, prefix.size(), prefix) != 0)
             continue;
         const std::string rest = key.substr(prefix.size());
         add(rest.substr(0, rest.find('.')));

@@ -77,19 +77,19 @@ double degreesForExactRadians(double rad) {
             [](Config& c, const Vec3& v) { c.expr = v; } \
     }
 
-#define M3_TEXT(expr)                                             \
-    Access<std::string> {                                         \
-        [](const Config& c) -> std::string { return c.expr; },    \
-            [](Config& c, const std::string& v) { c.expr = v; }   \
+#define M3_TEXT(expr)                                           \
+    Access<std::string> {                                       \
+        [](const Config& c) -> std::string { return c.expr; },  \
+            [](Config& c, const std::string& v) { c.expr = v; } \
     }
-#define M3_PORT(expr)                                                             \
-    Access<double> {                                                              \
-        [](const Config& c) { return static_cast<double>(c.expr); },              \
-            [](Config& c, const double& v) { c.expr = static_cast<int>(v); }      \
+#define M3_PORT(expr)                                                        \
+    Access<double> {                                                         \
+        [](const Config& c) { return static_cast<double>(c.expr); },         \
+            [](Config& c, const double& v) { c.expr = static_cast<int>(v); } \
     }
-#define M3_IMPLEMENTATION(expr)                                                       \
-    Access<std::string> {                                                             \
-        [](const Config& c) -> std::string { return implementationName(c.expr); },    \
+#define M3_IMPLEMENTATION(expr)                                                         \
+    Access<std::string> {                                                               \
+        [](const Config& c) -> std::string { return implementationName(c.expr); },      \
             [](Config& c, const std::string& v) { c.expr = implementationFromName(v); } \
     }
 
@@ -238,8 +238,12 @@ std::vector<SectionSpec> buildSchema() {
          }},
         {"devices.cable_drives",
          {
-             {"implementation", M3_IMPLEMENTATION(devices.cableDrives.implementation), {},
-              P::Optional, false, kImplementations},
+             {"implementation",
+              M3_IMPLEMENTATION(devices.cableDrives.implementation),
+              {},
+              P::Optional,
+              false,
+              kImplementations},
              // The card's own limit; the winch motor (2000 rpm) needs only 83.3 kHz.
              {"channel_max_frequency_hz", M3_NUMBER(devices.cableDrives.channelMaxFrequencyHz),
               positiveUpTo(1e8), P::Optional},
@@ -253,10 +257,14 @@ std::vector<SectionSpec> buildSchema() {
          }},
         {"devices.stewart_controller",
          {
-             {"implementation", M3_IMPLEMENTATION(devices.stewartController.implementation), {},
-              P::Optional, false, kImplementations},
-             {"update_rate_hz", M3_NUMBER(devices.stewartController.updateRateHz),
-              closed(1.0, 1e5), P::Optional},
+             {"implementation",
+              M3_IMPLEMENTATION(devices.stewartController.implementation),
+              {},
+              P::Optional,
+              false,
+              kImplementations},
+             {"update_rate_hz", M3_NUMBER(devices.stewartController.updateRateHz), closed(1.0, 1e5),
+              P::Optional},
              {"following_error_limit_m", M3_NUMBER(devices.stewartController.followingErrorLimitM),
               positiveUpTo(1.0), P::Optional},
              {"overload_factor", M3_NUMBER(devices.stewartController.overloadFactor),
@@ -273,10 +281,13 @@ std::vector<SectionSpec> buildSchema() {
          }},
         {"devices.pose_tracker",
          {
-             {"implementation", M3_IMPLEMENTATION(devices.poseTracker.implementation), {},
-              P::Optional, false, kImplementations},
-             {"latency_s", M3_NUMBER(devices.poseTracker.latencyS), closed(0.0, 10.0),
-              P::Optional},
+             {"implementation",
+              M3_IMPLEMENTATION(devices.poseTracker.implementation),
+              {},
+              P::Optional,
+              false,
+              kImplementations},
+             {"latency_s", M3_NUMBER(devices.poseTracker.latencyS), closed(0.0, 10.0), P::Optional},
              {"address", M3_TEXT(devices.poseTracker.address), {}, P::Optional},
              {"port", M3_PORT(devices.poseTracker.port), closed(1.0, 65535.0), P::Optional, true},
          }},

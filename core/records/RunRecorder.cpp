@@ -230,7 +230,6 @@ class RunRecorder::Writer {
                 db_.tryExec("ROLLBACK", error);
             }
             inTransaction = false;
-            rowsInTransaction = 0;
             insertedInTransaction = 0;
         };
         for (;;) {

@@ -32,13 +32,6 @@ CabinEstimatorSettings CabinEstimatorSettings::fromConfig(const Config& config) 
     CabinEstimatorSettings s;
     s.positionSigmaM = config.tracker.positionAccuracyM;
     s.orientationSigmaRad = degToRad(config.tracker.orientationAccuracyArcsec / 3600.0);
-    // The compensation must stay below the cabin's vibration modes: the platform's reaction
-    // couples into them, and with the loop's delays (tracker latency, leg servo) a faster
-    // compensation feeds them energy. On the simulated 50 m model (lowest mode 3.5 Hz, 19 kg
-    // moving with the platform) 0.5 Hz went unstable within seconds, 0.3 Hz was marginal and
-    // 0.2 Hz held; the constant-acceleration model follows the cabin's slow, planned motion
-    // without lag at any bandwidth, and the vibration it leaves uncompensated is micrometres.
-    s.bandwidthHz = 0.2;
     return s;
 }
 

@@ -168,6 +168,13 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     return result;
 }
 
+bool Controller::measuredCabin(Transform& out) const {
+    CabinPrediction prediction;
+    if (!estimator_.predict(clock_.nowS(), prediction)) return false;
+    out = prediction.pose;
+    return true;
+}
+
 const CoarsePlan* Controller::planAt(int index) const {
     if (index < 0 || index > plannedThrough_) return nullptr;
     const CoarsePlan& p = plans_[static_cast<std::size_t>(index) % plans_.size()];
@@ -268,9 +275,47 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
     commandedCoarse_ = coarseIndex;
 }
 
+// Why the deviation filter. The platform's moving mass m (the feed platform and the legs'
+// moving halves) rides on the cabin; compensating the cabin's motion x_c moves it by -H x_c
+// relative to the cabin, and the cabin feels -m s^2 (1 - H) x_c. A tracking filter (the
+// estimator: H -> 1 slowly, H ~ 3 w_b / s fast) puts -m H s^2 in phase with the cabin's
+// velocity with the wrong sign: a negative damping of about 3 m w_b on every cabin mode. On
+// the simulated 50 m model (m about 19 kg, modal damping of the slowest modes about 50 N s/m)
+// that undamped the cabin at any estimator bandwidth above about 0.3 Hz. The planned cabin
+// pose is known, so the compensation follows the plan exactly (feed-forward) and only the
+// measured deviation from it passes a second-order low-pass, whose H ~ (w_f / s)^2 roll-off
+// leaves the modes their damping; the deviation (model and calibration errors, wind) changes
+// slowly, so the low-pass costs little accuracy. The vibration it leaves is micrometres.
+Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
+    const Vec6 planned = interpolatedCabinTarget();
+    if (!plan_ || planned == Vec6::Zero()) return estimate;
+    const Transform plan = poseToTransform(planned);
+    Vec6 measured;
+    measured << estimate.translation() - plan.translation(),
+        rotationVector(estimate.linear() * plan.linear().transpose());
+    if (!deviationSeeded_ || !measured.allFinite()) {
+        deviation_ = measured;
+        deviationRate_.setZero();
+        deviationSeeded_ = measured.allFinite();
+    } else if (dtS > 0.0) {
+        const double w = 2.0 * kPi * options_.deviationFilterHz;
+        // Semi-implicit Euler of x'' = w^2 (u - x) - 2 w x' (stable for w dt < 2).
+        deviationRate_ += dtS * (w * w * (measured - deviation_) - 2.0 * w * deviationRate_);
+        deviation_ += dtS * deviationRate_;
+    }
+    Transform out = Transform::Identity();
+    out.translation() = plan.translation() + deviation_.head<3>();
+    const Vec3 r = deviation_.tail<3>();
+    out.linear() = (r.norm() > 0.0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix()
+                                   : Mat3::Identity()) *
+                   plan.linear();
+    return out;
+}
+
 bool Controller::computePlatformPose(const FeedTarget& feed, Vec6& poseLocal) {
     CabinPrediction prediction;
     if (!estimator_.predict(clock_.nowS() + options_.predictionLeadS, prediction)) return false;
+    prediction.pose = compensatedCabin(prediction.pose, std::max(0.0, clock_.nowS() - lastCycleS_));
     snapshot_.haveCabin = true;
     snapshot_.cabinEstimate = prediction.pose;
     Transform feedPose = Transform::Identity();

@@ -44,6 +44,9 @@ struct ControllerOptions {
     double winchArrivalToleranceM = 0.002;  ///< "arrived at N_k" per cable
     /// Predict the cabin this far beyond now: the legs' response delay.
     double predictionLeadS = 0.003;
+    /// Corner frequency of the low-pass on the cabin's deviation from its plan (see
+    /// compensatedCabin()): the compensation follows slower deviations, not the vibration.
+    double deviationFilterHz = 0.5;
 };
 
 /// What the console, the records and the scenario tests see of one cycle.
@@ -95,6 +98,8 @@ public:
     void cycle();
 
     const ControllerSnapshot& snapshot() const { return snapshot_; }
+    /// The cabin pose the estimator gives for now (false before the first tracker sample).
+    bool measuredCabin(Transform& out) const;
     const Supervisor& supervisor() const { return supervisor_; }
     const ViaPointPlan* plan() const { return plan_.get(); }
     const StewartGeometry& stewart() const { return stewart_; }
@@ -111,6 +116,9 @@ private:
     void updateArrival();
     void commandWinchesTowards(int coarseIndex, double nowS);
     bool computePlatformPose(const FeedTarget& feed, Vec6& poseLocal);
+    /// The cabin pose the compensation uses: the planned pose plus the measured deviation
+    /// from it, low-passed (second order, critically damped).
+    Transform compensatedCabin(const Transform& estimate, double dtS);
     void streamLegs(const Vec6& lengthsM, double nowS);
     void holdLegs(double nowS);
     void beginPreadjust(double nowS);
@@ -165,6 +173,11 @@ private:
     Vec6 preadjustTo_ = Vec6::Zero();
     double preadjustStartS_ = 0.0;
     bool preadjusting_ = false;
+
+    // Deviation filter state: translation and small rotation, and their rates.
+    Vec6 deviation_ = Vec6::Zero();
+    Vec6 deviationRate_ = Vec6::Zero();
+    bool deviationSeeded_ = false;
 
     bool homingRequested_ = false;
     double lastCycleS_ = 0.0;

@@ -423,6 +423,62 @@ TEST(RunRecorder, CommitsEveryNRows) {
     EXPECT_EQ(RunReader(path).rowCount("measurements"), 1050);
 }
 
+// A headless run pushes rows from one thread as fast as it can and calls flush() whenever more
+// than commitRows are pending (SimSession does). Regression: after the first full batch the
+// writer's row count per transaction was never reset, so it stopped taking rows, committed
+// stayed at commitRows and flush() waited forever. The work runs in a child process so that a
+// stall fails the test (the child is killed at the deadline) instead of hanging it; the child
+// leaves without close(), so every row in the file was committed by flush() itself.
+TEST(RunRecorder, FlushKeepsUpWithASteadyProducer) {
+    const fs::path path = freshPath("steady.sqlite");
+    const RunHeader header = testHeader("steady");
+    RunRecorderOptions options;      // commitRows 8192, queue 16384: the headless run's settings
+    options.commitIntervalS = 60.0;  // only the row count and flush() may commit
+    constexpr int kRows = 50000;     // six full batches and then some
+    ASSERT_GT(static_cast<std::size_t>(kRows), 2 * options.commitRows);
+    enum ChildExit { Ok = 0, Threw = 3, Refused = 4, StillPending = 5, NotWritten = 6 };
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        try {
+            RunRecorder recorder(path, header, options);
+            for (int k = 0; k < kRows; ++k) {
+                // Never more than commitRows + 1 pending: the queue always has room.
+                if (!recorder.record(measurement(k))) ::_exit(Refused);
+                if (recorder.pendingRows() > options.commitRows) recorder.flush();
+            }
+            recorder.flush();
+            if (recorder.pendingRows() != 0) ::_exit(StillPending);
+            if (recorder.stats().written != static_cast<std::uint64_t>(kRows)) ::_exit(NotWritten);
+            // Out without close() or destructors: what is in the file came from flush().
+            ::_exit(Ok);
+        } catch (...) {
+            ::_exit(Threw);
+        }
+    }
+    // 50 000 rows take well under a second; the bound only separates "slow" from "stuck".
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    int status = 0;
+    pid_t done = 0;
+    while ((done = ::waitpid(child, &status, WNOHANG)) == 0 &&
+           std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (done == 0) {
+        ::kill(child, SIGKILL);
+        ::waitpid(child, &status, 0);
+        FAIL() << "the recorder stalled: rows pushed, flush() never returned";
+    }
+    ASSERT_EQ(done, child);
+    ASSERT_TRUE(WIFEXITED(status)) << "child died with signal " << WTERMSIG(status);
+    ASSERT_EQ(WEXITSTATUS(status), Ok) << "child exit code (see ChildExit)";
+
+    const RunReader reader(path);
+    EXPECT_FALSE(reader.run().closed);
+    ASSERT_EQ(reader.rowCount("measurements"), kRows);
+    const std::vector<double> times = reader.series("measurements", "t_s");
+    for (int k = 0; k < kRows; ++k) ASSERT_EQ(times[static_cast<std::size_t>(k)], k);
+}
+
 TEST(RunRecorder, EventTextIsCutNotOverflowed) {
     EventRow e;
     e.setText(std::string(500, 'x'));
