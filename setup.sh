@@ -45,7 +45,8 @@ case "$mode" in
     ;;
   run)
     build
-    exec ./build/app/m3ctl demo "$@"
+    mkdir -p out
+    exec ./build/app/m3ctl simulate --scenario paper-arc --out out/paper-arc "$@"
     ;;
   *) echo "usage: $0 {run|test|build}" >&2; exit 2 ;;
 esac

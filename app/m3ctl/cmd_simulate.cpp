@@ -17,6 +17,8 @@ struct SimulateArgs {
     double windMPerS = 0.0;
     std::uint64_t seed = 1;
     bool noPreadjust = false;
+    bool realTime = false;
+    double holdS = 120.0;
     std::string plannerDelay;
     std::string outDir;
 };
@@ -29,26 +31,34 @@ Json axes(const std::array<app::AxisStats, 3>& a) {
 }
 
 Json summaryJson(const app::RunSummary& r) {
-    return {{"scenario", r.scenario},
-            {"completed", r.completed},
-            {"final_state", r.finalState},
-            {"cabin_error_mm", axes(r.cabinErrorMm)},
-            {"feed_error_mm", axes(r.feedErrorMm)},
-            {"feed_orientation_error_arcmin",
-             {{"rms", r.feedOrientationErrorArcmin.rms}, {"peak", r.feedOrientationErrorArcmin.peak}}},
-            {"cabin_error_reduction_percent", r.cabinReductionPercent},
-            {"waits", {{"count", r.waitCount}, {"total_s", r.waitTotalS}}},
-            {"planner_ms", {{"median", r.plannerMsMedian}, {"p99", r.plannerMsP99}, {"max", r.plannerMsMax}}},
-            {"loop_us", {{"median", r.loopUsMedian}, {"p99", r.loopUsP99}, {"max", r.loopUsMax}}},
-            {"max_feed_step_mm", r.maxFeedStepMm},
-            {"cabin_peak_to_peak_first_20s_mm", r.cabinPeakToPeakFirst20sMm},
-            {"feed_peak_initial_mm", r.feedPeakInitialMm},
-            {"feed_peak_steady_mm", r.feedPeakSteadyMm},
-            {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
-            {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
-            {"alarms", r.alarms},
-            {"sim_time_s", r.simTimeS},
-            {"wall_s", r.wallS}};
+    return {
+        {"scenario", r.scenario},
+        {"completed", r.completed},
+        {"final_state", r.finalState},
+        {"cabin_error_mm", axes(r.cabinErrorMm)},
+        {"feed_error_mm", axes(r.feedErrorMm)},
+        {"feed_orientation_error_arcmin",
+         {{"rms", r.feedOrientationErrorArcmin.rms}, {"peak", r.feedOrientationErrorArcmin.peak}}},
+        {"cabin_error_reduction_percent", r.cabinReductionPercent},
+        {"waits", {{"count", r.waitCount}, {"total_s", r.waitTotalS}}},
+        {"planner_ms",
+         {{"median", r.plannerMsMedian}, {"p99", r.plannerMsP99}, {"max", r.plannerMsMax}}},
+        {"loop_us", {{"median", r.loopUsMedian}, {"p99", r.loopUsP99}, {"max", r.loopUsMax}}},
+        {"max_feed_step_mm", r.maxFeedStepMm},
+        {"cabin_peak_to_peak_first_20s_mm", r.cabinPeakToPeakFirst20sMm},
+        {"feed_peak_initial_mm", r.feedPeakInitialMm},
+        {"feed_peak_steady_mm", r.feedPeakSteadyMm},
+        {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
+        {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
+        {"alarms", r.alarms},
+        {"loop_timing",
+         {{"cycles", r.loopTiming.cycles},
+          {"period_ms_median", r.loopTiming.periodMsMedian},
+          {"jitter_ms_p99", r.loopTiming.jitterMsP99},
+          {"jitter_ms_max", r.loopTiming.jitterMsMax},
+          {"overruns", r.loopTiming.overruns}}},
+        {"sim_time_s", r.simTimeS},
+        {"wall_s", r.wallS}};
 }
 
 plots::Series seriesOf(const std::string& name, const std::vector<double>& t,
@@ -75,7 +85,9 @@ void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
         for (const auto& l : s.unstretchedLengthsM) y.push_back(l[i]);
         lengths.series.push_back(seriesOf("cable " + std::to_string(i + 1), s.timeS, y));
     }
-    plots::Chart theta{"Cabin rotation theta (eq. 2)", "time (s)", "theta (deg)",
+    plots::Chart theta{"Cabin rotation theta (eq. 2)",
+                       "time (s)",
+                       "theta (deg)",
                        {seriesOf("theta", s.timeS, s.thetaDeg)}};
     if (!plots::writePng((dir / "cables_theta.png").string(), {lengths, theta}, error))
         throw RefusedError(error);
@@ -83,7 +95,9 @@ void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
     std::vector<plots::Chart> errors;
     const char* names[] = {"X", "Y", "Z"};
     for (int k = 0; k < 3; ++k)
-        errors.push_back({std::string("Position error in ") + names[k], "time (s)", "error (mm)",
+        errors.push_back({std::string("Position error in ") + names[k],
+                          "time (s)",
+                          "error (mm)",
                           {seriesOf("cabin", s.timeS, column(s.cabinErrorMm, k)),
                            seriesOf("feed", s.timeS, column(s.feedErrorMm, k))}});
     if (!plots::writePng((dir / "errors.png").string(), errors, error)) throw RefusedError(error);
@@ -91,12 +105,16 @@ void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
     if (with != nullptr && without != nullptr) {
         std::vector<plots::Chart> compare;
         for (int k = 0; k < 2; ++k)
-            compare.push_back({std::string("Errors with and without preadjustment, ") + names[k],
-                               "time since start (s)", "error (mm)",
-                               {seriesOf("cabin, with", with->series.timeS, column(with->series.cabinErrorMm, k)),
-                                seriesOf("feed, with", with->series.timeS, column(with->series.feedErrorMm, k)),
-                                seriesOf("cabin, without", without->series.timeS, column(without->series.cabinErrorMm, k)),
-                                seriesOf("feed, without", without->series.timeS, column(without->series.feedErrorMm, k))}});
+            compare.push_back(
+                {std::string("Errors with and without preadjustment, ") + names[k],
+                 "time since start (s)",
+                 "error (mm)",
+                 {seriesOf("cabin, with", with->series.timeS, column(with->series.cabinErrorMm, k)),
+                  seriesOf("feed, with", with->series.timeS, column(with->series.feedErrorMm, k)),
+                  seriesOf("cabin, without", without->series.timeS,
+                           column(without->series.cabinErrorMm, k)),
+                  seriesOf("feed, without", without->series.timeS,
+                           column(without->series.feedErrorMm, k))}});
         if (!plots::writePng((dir / "preadjustment.png").string(), compare, error))
             throw RefusedError(error);
     }
@@ -117,6 +135,11 @@ void addSimulateCommand(CLI::App& app, Context& context) {
     cmd->add_option("--planner-delay", args->plannerDelay,
                     "MIN_S,MAX_S: delay each coarse step's planning at random");
     cmd->add_option("--out", args->outDir, "output directory")->required();
+    cmd->add_flag("--real-time", args->realTime,
+                  "pace the world to the wall clock from the start; measure the loop's timing");
+    cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long to keep station (s)")
+        ->check(CLI::Range(1.0, 86400.0))
+        ->capture_default_str();
     cmd->callback([args, wind, &context] {
         const Config& config = context.config();
         const sim::SimSettings settings = sim::loadSimSettings(config.sourcePath);
@@ -128,6 +151,8 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         }
         options.seed = args->seed;
         options.preadjust = !args->noPreadjust;
+        options.realTime = args->realTime;
+        options.holdDurationS = args->holdS;
         if (!args->plannerDelay.empty()) {
             const std::vector<double> d = parseNumberList(args->plannerDelay, 2, "--planner-delay");
             if (d[0] < 0.0 || d[1] < d[0] || d[1] > 60.0)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
@@ -27,7 +28,8 @@ constexpr double kInitialPhaseS = 20.0;
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
-    const auto k = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    const auto k =
+        static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
     std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
     return v[k];
 }
@@ -36,9 +38,12 @@ double percentile(std::vector<double> v, double p) {
 
 const char* toString(Scenario scenario) {
     switch (scenario) {
-        case Scenario::PaperArc: return "paper-arc";
-        case Scenario::PaperLine: return "paper-line";
-        case Scenario::Hold: return "hold";
+        case Scenario::PaperArc:
+            return "paper-arc";
+        case Scenario::PaperLine:
+            return "paper-line";
+        case Scenario::Hold:
+            return "hold";
     }
     return "?";
 }
@@ -64,9 +69,10 @@ SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
 
     // Power up with the winches at the lengths the controller plans for the path's start (the
     // encoders' zero is calibrated there; the plant's own zero offsets make the truth differ).
-    const FeedTarget start = options_.scenario == Scenario::PaperArc
-                                 ? sampleArc(config_.reflector, ArcPath{}, 1.0).front()
-                                 : feedTargetAt(config_.reflector, zenithFocalPoint(config_.reflector));
+    const FeedTarget start =
+        options_.scenario == Scenario::PaperArc
+            ? sampleArc(config_.reflector, ArcPath{}, 1.0).front()
+            : feedTargetAt(config_.reflector, zenithFocalPoint(config_.reflector));
     const CabinTarget cabin = cabinTargetFromFeed(start.positionM, start.axis, config_.stewart,
                                                   config_.planner.cabinTiltFraction);
     ThetaPlanner planner(config_, ThetaMethod::Nlopt);
@@ -81,19 +87,21 @@ SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
         startLengthsM_[i] = out.statics.cables[i].unstretchedLengthM;
     startCabinPose_ << cabin.positionM, cabin.psiRad, cabin.phiRad, out.thetaRad;
     const StewartGeometry stewart = StewartGeometry::fromConfig(config_.stewart);
-    const sim::PlantSettleResult settled =
-        plant_->settle(startLengthsM_, inverseKinematics(stewart, config_.stewart.homePose), startCabinPose_);
-    if (!settled.ok) throw std::runtime_error(std::string("plant did not settle: ") + settled.reason);
+    const sim::PlantSettleResult settled = plant_->settle(
+        startLengthsM_, inverseKinematics(stewart, config_.stewart.homePose), startCabinPose_);
+    if (!settled.ok)
+        throw std::runtime_error(std::string("plant did not settle: ") + settled.reason);
 
     sim::Plant* plant = plant_.get();
     world_ = std::make_unique<sim::SimWorld>(
         *plant_, [plant](double s) { plant->step(s); }, config_, settings_);
     clock_.advanceTo(world_->timeS());
-    controller_ = std::make_unique<Controller>(config_, world_->cableDrives(),
-                                               world_->stewartController(), world_->poseTracker(), clock_);
+    controller_ = std::make_unique<Controller>(
+        config_, world_->cableDrives(), world_->stewartController(), world_->poseTracker(), clock_);
     if (!options_.recordPath.empty())
         recorder_ = std::make_unique<records::RunRecorder>(
-            options_.recordPath, records::RunHeader::fromConfig(config_, toString(options_.scenario)));
+            options_.recordPath,
+            records::RunHeader::fromConfig(config_, toString(options_.scenario)));
 }
 
 SimSession::~SimSession() {
@@ -107,10 +115,43 @@ void SimSession::advance(double durationS) {
     for (std::int64_t c = 0; c < std::max<std::int64_t>(1, cycles); ++c) cycleOnce();
 }
 
-void SimSession::cycleOnce() {
+void SimSession::advanceWorldOnePeriod() {
     world_->advance(controlPeriodS_);
     clock_.advanceTo(world_->timeS());
+}
+
+void SimSession::cycleOnce() {
+    advanceWorldOnePeriod();
+    if (timingLoop_) {
+        // Real time: each cycle starts when the wall clock reaches its simulated time (an
+        // absolute schedule, so that late cycles do not push the later ones).
+        std::this_thread::sleep_until(
+            realTimeEpoch_ +
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                std::chrono::duration<double>(clock_.nowS() - realTimeEpochSimS_)));
+    }
+    const auto wallStart = std::chrono::steady_clock::now();
     controller_->cycle();
+    if (timingLoop_) {
+        const double computeS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        if (lastWallStart_ != std::chrono::steady_clock::time_point{}) {
+            const double periodS =
+                std::chrono::duration<double>(wallStart - lastWallStart_).count();
+            wallPeriodsS_.push_back(periodS);
+            const bool overrun = periodS > 1.5 * controlPeriodS_;
+            if (overrun) ++overruns_;
+            if (recorder_) {
+                records::LoopTimingRow row;
+                row.timeS = clock_.nowS();
+                row.periodS = periodS;
+                row.computeS = computeS;
+                row.overrun = overrun;
+                recorder_->record(row);
+            }
+        }
+        lastWallStart_ = wallStart;
+    }
     collect();
 }
 
@@ -121,8 +162,10 @@ bool SimSession::bringUp(std::string& reason) {
         return false;
     }
     advance(0.1);  // first tracker samples
-    for (OperatorCommand c : {OperatorCommand::Reset, OperatorCommand::Enable, OperatorCommand::Home}) {
-        if (c == OperatorCommand::Reset && controller_->supervisor().state() != SupervisorState::EStop)
+    for (OperatorCommand c :
+         {OperatorCommand::Reset, OperatorCommand::Enable, OperatorCommand::Home}) {
+        if (c == OperatorCommand::Reset &&
+            controller_->supervisor().state() != SupervisorState::EStop)
             continue;
         const CommandResult r = controller_->command(c);
         if (!r.accepted) {
@@ -131,10 +174,12 @@ bool SimSession::bringUp(std::string& reason) {
         }
         advance(0.05);
     }
-    for (double t = 0.0; t < 60.0 && controller_->supervisor().state() != SupervisorState::Homed; t += 0.1)
+    for (double t = 0.0; t < 60.0 && controller_->supervisor().state() != SupervisorState::Homed;
+         t += 0.1)
         advance(0.1);
     if (controller_->supervisor().state() != SupervisorState::Homed) {
-        reason = std::string("homing did not finish: state ") + toString(controller_->supervisor().state());
+        reason = std::string("homing did not finish: state ") +
+                 toString(controller_->supervisor().state());
         return false;
     }
     return true;
@@ -142,10 +187,11 @@ bool SimSession::bringUp(std::string& reason) {
 
 std::shared_ptr<const FeedPath> SimSession::scenarioPath() const {
     switch (options_.scenario) {
-        case Scenario::PaperArc: return std::make_shared<ArcFeedPath>(config_.reflector, ArcPath{});
+        case Scenario::PaperArc:
+            return std::make_shared<ArcFeedPath>(config_.reflector, ArcPath{});
         case Scenario::Hold:
-            return std::make_shared<HoldFeedPath>(config_.reflector, zenithFocalPoint(config_.reflector),
-                                                  options_.holdDurationS);
+            return std::make_shared<HoldFeedPath>(
+                config_.reflector, zenithFocalPoint(config_.reflector), options_.holdDurationS);
         case Scenario::PaperLine: {
             // Start where the platform, at the paper's L X1, puts the feed on the cabin as the
             // tracker sees it now: the initial error the preadjustment must take up is the paper's.
@@ -238,8 +284,8 @@ void SimSession::collect() {
     lastSync_ = s.sync;
 
     const bool tracking = s.state == SupervisorState::Tracking;
-    const bool started = s.state == SupervisorState::Preadjusting || tracking ||
-                         s.state == SupervisorState::Holding;
+    const bool started =
+        s.state == SupervisorState::Preadjusting || tracking || s.state == SupervisorState::Holding;
     if (started && startS_ < 0.0) startS_ = now;
     if (!started) return;
     loopUs_.push_back(s.loopUs);
@@ -316,8 +362,10 @@ void SimSession::collect() {
         for (int i = 0; i < kCableCount; ++i) lengths[i] = plant_->unstretchedLengthM(i);
         series_.unstretchedLengthsM.push_back(lengths);
         series_.thetaDeg.push_back(radToDeg(s.cabinTarget[5]));
-        series_.cabinErrorMm.push_back({1e3 * cabinError.x(), 1e3 * cabinError.y(), 1e3 * cabinError.z()});
-        series_.feedErrorMm.push_back({1e3 * feedError.x(), 1e3 * feedError.y(), 1e3 * feedError.z()});
+        series_.cabinErrorMm.push_back(
+            {1e3 * cabinError.x(), 1e3 * cabinError.y(), 1e3 * cabinError.z()});
+        series_.feedErrorMm.push_back(
+            {1e3 * feedError.x(), 1e3 * feedError.y(), 1e3 * feedError.z()});
     }
 }
 
@@ -332,10 +380,12 @@ RunSummary SimSession::summarise(double wallS) {
         r.feedErrorMm[a] = {1e3 * std::sqrt(feedSq_[a] / n), 1e3 * feedPeak_[a]};
     }
     const double arcmin = radToDeg(1.0) * 60.0;
-    r.feedOrientationErrorArcmin = {arcmin * std::sqrt(orientationSq_ / n), arcmin * orientationPeak_};
+    r.feedOrientationErrorArcmin = {arcmin * std::sqrt(orientationSq_ / n),
+                                    arcmin * orientationPeak_};
     double reduction = 100.0;
     for (int a = 0; a < 2; ++a)
-        if (cabinPeak_[a] > 0.0) reduction = std::min(reduction, 100.0 * (1.0 - feedPeak_[a] / cabinPeak_[a]));
+        if (cabinPeak_[a] > 0.0)
+            reduction = std::min(reduction, 100.0 * (1.0 - feedPeak_[a] / cabinPeak_[a]));
     r.cabinReductionPercent = reduction;
     r.waitCount = lastSync_.waitCount;
     r.waitTotalS = lastSync_.totalWaitS;
@@ -349,12 +399,23 @@ RunSummary SimSession::summarise(double wallS) {
     r.wallS = wallS;
     r.maxFeedStepMm = 1e3 * maxFeedStepM_;
     for (int a = 0; a < 3; ++a)
-        r.cabinPeakToPeakFirst20sMm = std::max(r.cabinPeakToPeakFirst20sMm, 1e3 * (cabinMax20_[a] - cabinMin20_[a]));
+        r.cabinPeakToPeakFirst20sMm =
+            std::max(r.cabinPeakToPeakFirst20sMm, 1e3 * (cabinMax20_[a] - cabinMin20_[a]));
     r.feedPeakInitialMm = 1e3 * feedPeakInitial_;
     r.feedPeakSteadyMm = 1e3 * feedPeakSteady_;
     r.preadjustFrom = controller_->preadjustFrom();
     r.preadjustTo = controller_->preadjustTo();
     r.series = series_;
+    if (!wallPeriodsS_.empty()) {
+        std::vector<double> jitter;
+        jitter.reserve(wallPeriodsS_.size());
+        for (double p : wallPeriodsS_) jitter.push_back(std::abs(p - controlPeriodS_));
+        r.loopTiming.cycles = static_cast<int>(wallPeriodsS_.size());
+        r.loopTiming.periodMsMedian = 1e3 * percentile(wallPeriodsS_, 0.5);
+        r.loopTiming.jitterMsP99 = 1e3 * percentile(jitter, 0.99);
+        r.loopTiming.jitterMsMax = 1e3 * *std::max_element(jitter.begin(), jitter.end());
+        r.loopTiming.overruns = overruns_;
+    }
     return r;
 }
 
@@ -368,6 +429,11 @@ RunSummary SimSession::run() {
         RunSummary failed = summarise(wall());
         failed.alarms.push_back(reason);
         return failed;
+    }
+    if (options_.realTime) {
+        timingLoop_ = true;
+        realTimeEpoch_ = std::chrono::steady_clock::now();
+        realTimeEpochSimS_ = clock_.nowS();
     }
     const CommandResult started = controller_->command(OperatorCommand::Start);
     if (!started.accepted) {

@@ -3,6 +3,7 @@
 // embedded controller, the run record, and the scenarios of issue 4 (the paper's arc and
 // line, station keeping). Used by `m3ctl simulate`, the scenario tests and, later, the console.
 // This is where concrete drivers are wired to the core (app/ only).
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +25,9 @@ bool parseScenario(const std::string& name, Scenario& out);
 
 struct ScenarioOptions {
     Scenario scenario = Scenario::PaperArc;
-    bool hasWind = false;       ///< override the scenario's wind speed
+    bool hasWind = false;  ///< override the scenario's wind speed
     double windMPerS = 0.0;
-    std::uint64_t seed = 1;     ///< the plant's differences and the devices' noise
+    std::uint64_t seed = 1;  ///< the plant's differences and the devices' noise
     bool preadjust = true;
     double plannerDelayMinS = 0.0;
     double plannerDelayMaxS = 0.0;
@@ -34,6 +35,17 @@ struct ScenarioOptions {
     /// Where run.sqlite goes; empty: no record.
     std::string recordPath;
     double maxSimTimeS = 0.0;  ///< 0: the path's nominal duration plus margin
+    /// From the start command on, pace the world to the wall clock and measure the loop.
+    bool realTime = false;
+};
+
+/// The control loop's own timing in real-time mode (wall clock).
+struct LoopTiming {
+    int cycles = 0;
+    double periodMsMedian = 0.0;
+    double jitterMsP99 = 0.0;  ///< |period - nominal| at the 99th percentile
+    double jitterMsMax = 0.0;
+    int overruns = 0;  ///< cycles that started later than one and a half periods
 };
 
 struct AxisStats {
@@ -52,7 +64,7 @@ struct RunSeries {
 
 struct RunSummary {
     std::string scenario;
-    bool completed = false;          ///< the path's end was reached
+    bool completed = false;  ///< the path's end was reached
     std::string finalState;
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     std::array<AxisStats, 3> cabinErrorMm{};
@@ -74,10 +86,11 @@ struct RunSummary {
     Vec6 preadjustFrom = Vec6::Zero();
     Vec6 preadjustTo = Vec6::Zero();
     RunSeries series;
+    LoopTiming loopTiming;  ///< filled in real-time mode
 };
 
 class SimSession {
-public:
+  public:
     SimSession(const Config& config, const sim::SimSettings& settings,
                const ScenarioOptions& options);
     ~SimSession();
@@ -93,6 +106,8 @@ public:
     bool loadScenarioPath(std::string& reason);
     /// Advances the world and the controller by `durationS` of simulated time.
     void advance(double durationS);
+    /// One control period of the world alone (the caller runs the controller's cycle).
+    void advanceWorldOnePeriod();
 
     Controller& controller() { return *controller_; }
     sim::SimWorld& world() { return *world_; }
@@ -102,7 +117,7 @@ public:
     /// Alarms raised so far (texts).
     const std::vector<std::string>& alarms() const { return alarms_; }
 
-private:
+  private:
     void cycleOnce();
     void collect();
     RunSummary summarise(double wallS);
@@ -134,6 +149,12 @@ private:
     double feedPeakInitial_ = 0.0, feedPeakSteady_ = 0.0;
     std::vector<double> loopUs_;
     std::vector<double> planMs_;
+    std::vector<double> wallPeriodsS_;
+    std::chrono::steady_clock::time_point lastWallStart_{};
+    bool timingLoop_ = false;
+    std::chrono::steady_clock::time_point realTimeEpoch_{};
+    double realTimeEpochSimS_ = 0.0;
+    int overruns_ = 0;
     bool havePreviousFeed_ = false;
     Vec3 previousFeed_ = Vec3::Zero();
     double maxFeedStepM_ = 0.0;

@@ -229,7 +229,10 @@ class RunRecorder::Writer {
                 failed_ += insertedInTransaction;
                 db_.tryExec("ROLLBACK", error);
             }
+            // The pop loop stops at commitRows rows: without this reset the writer would never
+            // take another row after its first full batch, and flush() would wait forever.
             inTransaction = false;
+            rowsInTransaction = 0;
             insertedInTransaction = 0;
         };
         for (;;) {

@@ -25,7 +25,9 @@ std::array<devices::PulseQuantiser, kCableCount> makeQuantisers(const devices::C
 
 // Difference of two pose vectors (translation and small X-Y-Z angles), for offsets that are
 // applied to a pose and decay to zero.
-Vec6 poseOffset(const Vec6& to, const Vec6& from) { return to - from; }
+Vec6 poseOffset(const Vec6& to, const Vec6& from) {
+    return to - from;
+}
 
 template <typename... Args>
 SafetyText formatted(const char* pattern, Args... args) {
@@ -73,7 +75,9 @@ devices::Result Controller::activateDevices() {
     return devices::Result::success();
 }
 
-void Controller::refuse(const SafetyText& reason) { snapshot_.lastRefusal = reason; }
+void Controller::refuse(const SafetyText& reason) {
+    snapshot_.lastRefusal = reason;
+}
 
 CommandResult Controller::command(OperatorCommand command) {
     const double now = clock_.nowS();
@@ -183,7 +187,8 @@ const CoarsePlan* Controller::planAt(int index) const {
 
 void Controller::readDevices(double nowS) {
     devices::PoseSample sample;
-    if (tracker_.latest(sample).ok() && (!haveTrackerSample_ || sample.sequence != lastTrackerSequence_)) {
+    if (tracker_.latest(sample).ok() &&
+        (!haveTrackerSample_ || sample.sequence != lastTrackerSequence_)) {
         haveTrackerSample_ = true;
         lastTrackerSequence_ = sample.sequence;
         trackerSample_ = sample;
@@ -237,7 +242,8 @@ void Controller::takePlans() {
 
 void Controller::updateArrival() {
     if (plannedThrough_ < 0) return;
-    const auto& target = targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
+    const auto& target =
+        targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
     const double tolPulses = cableUnits_.pulsesFromMetres(options_.winchArrivalToleranceM);
     bool arrived = true;
     for (int i = 0; i < kCableCount; ++i)
@@ -250,7 +256,8 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
     const CoarsePlan* from = planAt(coarseIndex - 1);
     const CoarsePlan* to = planAt(coarseIndex);
     if (from == nullptr || to == nullptr) return;
-    const auto& previous = targetPulses_[static_cast<std::size_t>(coarseIndex - 1) % targetPulses_.size()];
+    const auto& previous =
+        targetPulses_[static_cast<std::size_t>(coarseIndex - 1) % targetPulses_.size()];
     auto& target = targetPulses_[static_cast<std::size_t>(coarseIndex) % targetPulses_.size()];
     devices::PulseCommand order;
     const double durationS = plan_->via().stepDurationS();
@@ -320,7 +327,8 @@ bool Controller::computePlatformPose(const FeedTarget& feed, Vec6& poseLocal) {
     snapshot_.cabinEstimate = prediction.pose;
     Transform feedPose = Transform::Identity();
     feedPose.translation() = feed.positionM;
-    feedPose.linear() = feedRotation(prediction.pose.linear(), feed.positionM, config_.reflector.centreM);
+    feedPose.linear() =
+        feedRotation(prediction.pose.linear(), feed.positionM, config_.reflector.centreM);
     snapshot_.desiredFeedRotation = feedPose.linear();
     poseLocal = platformPoseLocal(prediction.pose, baseInCabin_, feedPose);
     return poseLocal.allFinite();
@@ -330,8 +338,8 @@ void Controller::beginPreadjust(double nowS) {
     // L X0: where the platform was last commanded (forward kinematics of the leg targets, so
     // that the first preadjustment command continues the last one); L X1: where the path's
     // first point needs it at the cabin's present pose.
-    const StewartFkResult fk =
-        forwardKinematics(stewart_, haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_, homePose());
+    const StewartFkResult fk = forwardKinematics(
+        stewart_, haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_, homePose());
     preadjustFrom_ = fk.status == StewartFkResult::Status::Ok ? fk.pose : homePose();
     Vec6 live = homePose();
     if (plan_) computePlatformPose(plan_->desiredFeedAt(0.0), live);
@@ -393,9 +401,9 @@ void Controller::streamLegs(const Vec6& requestedM, double nowS) {
         const double dvMax = kLegRateMargin * config_.stewart.legMaxAccelMPerS2 * dt;
         for (int i = 0; i < kLegCount; ++i) {
             const double wanted = (requestedM[i] - lastLegTargetsM_[i]) / dt;
-            const double v = std::clamp(std::clamp(wanted, lastLegSpeedsMPerS_[i] - dvMax,
-                                                   lastLegSpeedsMPerS_[i] + dvMax),
-                                        -vMax, vMax);
+            const double v = std::clamp(
+                std::clamp(wanted, lastLegSpeedsMPerS_[i] - dvMax, lastLegSpeedsMPerS_[i] + dvMax),
+                -vMax, vMax);
             lengthsM[i] = lastLegTargetsM_[i] + v * dt;
         }
     }
@@ -407,7 +415,8 @@ void Controller::streamLegs(const Vec6& requestedM, double nowS) {
     devices::LegSetpoints setpoints;
     setpoints.timeS = nowS;
     for (int i = 0; i < kLegCount; ++i) {
-        const double velocity = haveLegTargets_ ? (gate.legLengthsM[i] - lastLegTargetsM_[i]) / dt : 0.0;
+        const double velocity =
+            haveLegTargets_ ? (gate.legLengthsM[i] - lastLegTargetsM_[i]) / dt : 0.0;
         setpoints.axes[i].positionCounts = legUnits_.countsFromLength(gate.legLengthsM[i]);
         setpoints.axes[i].velocityCountsPerS = velocity * legUnits_.countsPerMetre();
     }
@@ -416,7 +425,8 @@ void Controller::streamLegs(const Vec6& requestedM, double nowS) {
         refuse(formatted("leg stream: %s", r.reason.c_str()));
         return;
     }
-    lastLegSpeedsMPerS_ = haveLegTargets_ ? Vec6((gate.legLengthsM - lastLegTargetsM_) / dt) : Vec6::Zero();
+    lastLegSpeedsMPerS_ =
+        haveLegTargets_ ? Vec6((gate.legLengthsM - lastLegTargetsM_) / dt) : Vec6::Zero();
     lastLegTargetsM_ = gate.legLengthsM;
     haveLegTargets_ = true;
     snapshot_.legTargetsM = gate.legLengthsM;
@@ -449,22 +459,27 @@ void Controller::cycle() {
     if (estimator_.predict(now, now_)) in.cabinPose = transformToPose(now_.pose);
     const CoarsePlan* current = planAt(std::max(0, snapshot_.sync.coarseIndex));
     for (int i = 0; i < kCableCount; ++i) {
-        in.cableTensionN[i] = current != nullptr ? current->tensionCabinN[i]
-                                                 : 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
-        const auto& target = targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
-        const double lagPulses = plannedThrough_ >= 0
-                                     ? static_cast<double>(target[i] - drivesFeedback_.pendingPulses[i] -
-                                                           drivesFeedback_.encoderCounts[i])
-                                     : 0.0;
+        in.cableTensionN[i] = current != nullptr
+                                  ? current->tensionCabinN[i]
+                                  : 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
+        const auto& target =
+            targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
+        const double lagPulses =
+            plannedThrough_ >= 0
+                ? static_cast<double>(target[i] - drivesFeedback_.pendingPulses[i] -
+                                      drivesFeedback_.encoderCounts[i])
+                : 0.0;
         in.winchFollowingErrorM[i] = cableUnits_.metresFromPulses(lagPulses);
         in.winchFaultBits[i] = drivesFeedback_.channelFaults[i];
     }
     // Before homing the encoders count from wherever the legs powered up: their lengths are
     // unknown, and the stroke check waits for the zero (mid-stroke stands in for "unknown").
     const bool legsHomed = legsFeedback_.homing == devices::HomingState::Homed;
-    in.legLengthsM = legsHomed ? measuredLegsM_ : Vec6::Constant(0.5 * (stewart_.legMinM + stewart_.legMaxM));
+    in.legLengthsM =
+        legsHomed ? measuredLegsM_ : Vec6::Constant(0.5 * (stewart_.legMinM + stewart_.legMaxM));
     in.legSpeedsMPerS = legsHomed ? legSpeedsMPerS_ : Vec6::Zero();
-    in.legFollowingErrorM = haveLegTargets_ ? Vec6(lastLegTargetsM_ - measuredLegsM_) : Vec6::Zero();
+    in.legFollowingErrorM =
+        haveLegTargets_ ? Vec6(lastLegTargetsM_ - measuredLegsM_) : Vec6::Zero();
     for (int i = 0; i < kLegCount; ++i) in.legFaultBits[i] = legsFeedback_.axisFaults[i];
 
     const SupervisorState before = supervisor_.state();
@@ -484,7 +499,8 @@ void Controller::cycle() {
         sync_->update(progress, snapshot_.sync);
         const int k = snapshot_.sync.coarseIndex;
         const bool leftK = snapshot_.sync.fineProgress > plan_->fineIndexOfCoarse(k) + 1e-9;
-        if (verdict.allowWinchMotion && leftK && commandedCoarse_ < k + 1 && k + 1 <= plannedThrough_)
+        if (verdict.allowWinchMotion && leftK && commandedCoarse_ < k + 1 &&
+            k + 1 <= plannedThrough_)
             commandWinchesTowards(k + 1, now);
         if (worker_) worker_->advance(k);
         if (snapshot_.sync.status == SyncStatus::Finished && before == SupervisorState::Tracking) {
@@ -537,7 +553,8 @@ void Controller::cycle() {
     lastCycleS_ = now;
     firstCycle_ = false;
     snapshot_.loopUs =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wallStart).count();
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wallStart)
+            .count();
 }
 
 }  // namespace m3

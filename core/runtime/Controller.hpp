@@ -37,10 +37,10 @@ namespace m3 {
 struct ControllerOptions {
     ViaPointConfig via;
     MacroPlanWorkerConfig planner;
-    bool preadjust = true;              ///< eqs. 6-10 before tracking (off: the fastest move)
-    double preadjustDurationS = 10.0;   ///< t_f
-    double lambdaTranslation = 0.5;     ///< lambda1
-    double lambdaRotation = 0.5;        ///< lambda2
+    bool preadjust = true;                  ///< eqs. 6-10 before tracking (off: the fastest move)
+    double preadjustDurationS = 10.0;       ///< t_f
+    double lambdaTranslation = 0.5;         ///< lambda1
+    double lambdaRotation = 0.5;            ///< lambda2
     double winchArrivalToleranceM = 0.002;  ///< "arrived at N_k" per cable
     /// Predict the cabin this far beyond now: the legs' response delay.
     double predictionLeadS = 0.003;
@@ -56,7 +56,7 @@ struct ControllerSnapshot {
     SyncOutput sync;
     bool haveCabin = false;
     Transform cabinEstimate = Transform::Identity();  ///< predicted cabin frame (global)
-    Vec6 cabinTarget = Vec6::Zero();  ///< planned cabin pose at the feed's progress
+    Vec6 cabinTarget = Vec6::Zero();                  ///< planned cabin pose at the feed's progress
     FeedTarget desiredFeed;
     Mat3 desiredFeedRotation = Mat3::Identity();
     Vec6 platformPose = Vec6::Zero();  ///< commanded, local frame
@@ -65,19 +65,19 @@ struct ControllerSnapshot {
     int plannedThroughIndex = -1;
     int arrivedIndex = -1;
     int commandedCoarseIndex = 0;
-    CoarsePlan lastPlan;      ///< newest plan received
-    bool newPlan = false;     ///< lastPlan arrived this cycle
-    double loopUs = 0.0;      ///< wall time of this cycle's computation
-    SafetyText lastRefusal;   ///< the newest refusal (command, gate), for the console
+    CoarsePlan lastPlan;     ///< newest plan received
+    bool newPlan = false;    ///< lastPlan arrived this cycle
+    double loopUs = 0.0;     ///< wall time of this cycle's computation
+    SafetyText lastRefusal;  ///< the newest refusal (command, gate), for the console
     std::uint64_t latestAlarmSequence = 0;
     bool pathFinished = false;
 };
 
 class Controller {
-public:
+  public:
     /// The devices and the clock must outlive the controller.
-    Controller(const Config& config, devices::CableDrives& drives,
-               devices::StewartController& legs, devices::PoseTracker& tracker, Clock& clock);
+    Controller(const Config& config, devices::CableDrives& drives, devices::StewartController& legs,
+               devices::PoseTracker& tracker, Clock& clock);
     ~Controller();
     Controller(const Controller&) = delete;
     Controller& operator=(const Controller&) = delete;
@@ -110,7 +110,7 @@ public:
     const Vec6& preadjustFrom() const { return preadjustFrom_; }
     const Vec6& preadjustTo() const { return preadjustTo_; }
 
-private:
+  private:
     void readDevices(double nowS);
     void takePlans();
     void updateArrival();

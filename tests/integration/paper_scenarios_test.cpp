@@ -3,6 +3,8 @@
 // arc's synchronisation under random planning delays.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "tests/integration/SessionFixture.hpp"
 
 namespace m3 {
@@ -75,6 +77,33 @@ TEST(PaperScenarios, StationKeepingInWind) {
     ASSERT_TRUE(r.completed) << r.finalState;
     EXPECT_LE(worstAxis(r.feedErrorMm, true), 2.0);
     EXPECT_LE(r.feedOrientationErrorArcmin.rms, 2.0);
+}
+
+}  // namespace
+}  // namespace m3
+
+namespace m3 {
+namespace {
+
+TEST(RealTimeMode, LoopPeriodJitterAndOverrunsAreMeasured) {
+    app::ScenarioOptions options;
+    options.scenario = app::Scenario::Hold;
+    options.holdDurationS = 2.0;
+    options.preadjust = false;  // straight to tracking: about 3 s of wall time in all
+    options.realTime = true;
+    const auto wallStart = std::chrono::steady_clock::now();
+    const app::RunSummary r = test::runScenario(options);
+    const double wallS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    ASSERT_TRUE(r.completed) << r.finalState;
+    const double periodMs = 1e3 / 330.0;
+    EXPECT_GT(r.loopTiming.cycles, 500);
+    // Paced to the wall clock: the median period is the control period (the plant's 1 ms
+    // step rounds 1/330 s to 3 ms), and the run took at least its simulated tracking time.
+    EXPECT_NEAR(r.loopTiming.periodMsMedian, periodMs, 0.5);
+    EXPECT_GE(wallS, 2.0);
+    EXPECT_GE(r.loopTiming.jitterMsMax, r.loopTiming.jitterMsP99);
+    EXPECT_GE(r.loopTiming.overruns, 0);
 }
 
 }  // namespace

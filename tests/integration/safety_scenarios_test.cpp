@@ -15,13 +15,13 @@ bool anyAlarmContains(const std::vector<std::string>& alarms, const std::string&
 }
 
 class SafetyScenario : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         config = loadConfig(test::defaultConfigPath());
         app::ScenarioOptions options;
         options.scenario = app::Scenario::PaperArc;
-        session = std::make_unique<app::SimSession>(config, sim::loadSimSettings(test::defaultConfigPath()),
-                                                    options);
+        session = std::make_unique<app::SimSession>(
+            config, sim::loadSimSettings(test::defaultConfigPath()), options);
         std::string reason;
         ASSERT_TRUE(session->bringUp(reason)) << reason;
         ASSERT_TRUE(session->loadScenarioPath(reason)) << reason;
@@ -45,7 +45,8 @@ protected:
         ASSERT_TRUE(session->world().injectFault(spec, id).ok());
     }
 
-    sim::FaultSpec fault(sim::FaultDevice device, sim::FaultMode mode, int channel = sim::kAllChannels) {
+    sim::FaultSpec fault(sim::FaultDevice device, sim::FaultMode mode,
+                         int channel = sim::kAllChannels) {
         sim::FaultSpec spec;
         spec.device = device;
         spec.mode = mode;
