@@ -60,6 +60,19 @@ bool parseScenario(const std::string& name, Scenario& out) {
 SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
                        const ScenarioOptions& options)
     : config_(config), settings_(settings), options_(options) {
+    // This session wires the simulators; a configuration that asks for hardware is refused
+    // rather than silently simulated.
+    const struct {
+        const char* name;
+        DeviceImplementation implementation;
+    } devices[] = {{"devices.cable_drives", config.devices.cableDrives.implementation},
+                   {"devices.stewart_controller", config.devices.stewartController.implementation},
+                   {"devices.pose_tracker", config.devices.poseTracker.implementation}};
+    for (const auto& d : devices)
+        if (d.implementation != DeviceImplementation::Simulator)
+            throw std::runtime_error(std::string(d.name) +
+                                     ": implementation 'hardware' is not available in this build "
+                                     "(simulator only); the simulated session cannot drive it");
     settings_.seed = options.seed;
     settings_.plant.wind.meanSpeedMPerS = options.hasWind ? options.windMPerS : kPaperWindMPerS;
     plant_ = std::make_unique<sim::Plant>(

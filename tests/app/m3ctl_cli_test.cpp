@@ -1,11 +1,12 @@
 // m3ctl as a user runs it: the real executable, its JSON contract, its refusals.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -92,6 +93,38 @@ TEST(M3ctl, CatenaryRefusesACableThatCannotReach) {
     const auto j = ok.json();
     // Invariant of the elastic catenary: V_top - V_bottom = w L0.
     EXPECT_NEAR(j["V_top_N"].get<double>() - j["V_bottom_N"].get<double>(), 1.373 * 26.5, 1e-6);
+}
+
+TEST(M3ctl, SimulateWritesSummaryRecordAndPlots) {
+    const std::string dir = ::testing::TempDir() + "sim_" + std::to_string(getpid());
+    const CliRun run = m3ctl("simulate --scenario hold --hold-duration 5 --out " + dir);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto j = run.json();
+    for (const char* key : {"cabin_error_mm", "feed_error_mm", "feed_orientation_error_arcmin",
+                            "waits", "planner_ms", "loop_us", "sim_time_s", "wall_s"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* axis : {"x", "y", "z"}) {
+        EXPECT_TRUE(j["feed_error_mm"][axis].contains("rms"));
+        EXPECT_TRUE(j["feed_error_mm"][axis].contains("peak"));
+    }
+    EXPECT_TRUE(j["completed"].get<bool>());
+    for (const char* file : {"summary.json", "run.sqlite", "errors.png", "cables_theta.png"}) {
+        FILE* f = fopen((dir + "/" + file).c_str(), "r");
+        EXPECT_NE(f, nullptr) << file;
+        if (f != nullptr) fclose(f);
+    }
+}
+
+TEST(M3ctl, SimulateRefusesHardwareItCannotDrive) {
+    const std::string path = ::testing::TempDir() + "hw_" + std::to_string(getpid()) + ".yaml";
+    const std::string command = "sed 's/implementation: simulator/implementation: hardware/' " +
+                                std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml > " +
+                                path;
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const CliRun run = m3ctl("--config " + path + " simulate --scenario hold --out " +
+                             ::testing::TempDir() + "hw_out");
+    EXPECT_NE(run.exitCode, 0);
+    EXPECT_NE(run.err.find("hardware"), std::string::npos) << run.err;
 }
 
 TEST(M3ctl, BadNumbersNameTheArgument) {
