@@ -18,6 +18,7 @@ struct SimulateArgs {
     std::uint64_t seed = 1;
     bool noPreadjust = false;
     bool realTime = false;
+    bool outerLoop = false;
     double holdS = 120.0;
     std::string plannerDelay;
     std::string outDir;
@@ -34,6 +35,7 @@ Json summaryJson(const app::RunSummary& r) {
     return {
         {"scenario", r.scenario},
         {"completed", r.completed},
+        {"outer_loop", r.outerLoop},
         {"final_state", r.finalState},
         {"cabin_error_mm", axes(r.cabinErrorMm)},
         {"feed_error_mm", axes(r.feedErrorMm)},
@@ -135,6 +137,8 @@ void addSimulateCommand(CLI::App& app, Context& context) {
     cmd->add_option("--planner-delay", args->plannerDelay,
                     "MIN_S,MAX_S: delay each coarse step's planning at random");
     cmd->add_option("--out", args->outDir, "output directory")->required();
+    cmd->add_flag("--outer-loop", args->outerLoop,
+                  "beyond the paper: correct the cable lengths from the tracker (off: open loop)");
     cmd->add_flag("--real-time", args->realTime,
                   "pace the world to the wall clock from the start; measure the loop's timing");
     cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long to keep station (s)")
@@ -152,6 +156,7 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         options.seed = args->seed;
         options.preadjust = !args->noPreadjust;
         options.realTime = args->realTime;
+        options.outerLoop = args->outerLoop;
         options.holdDurationS = args->holdS;
         if (!args->plannerDelay.empty()) {
             const std::vector<double> d = parseNumberList(args->plannerDelay, 2, "--planner-delay");

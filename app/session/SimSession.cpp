@@ -224,6 +224,7 @@ bool SimSession::loadScenarioPath(std::string& reason) {
     path_ = scenarioPath();
     ControllerOptions options;
     options.preadjust = options_.preadjust;
+    options.outerLoop = options_.outerLoop;
     options.planner.minDelayS = options_.plannerDelayMinS;
     options.planner.maxDelayS = options_.plannerDelayMaxS;
     options.planner.delaySeed = options_.seed;
@@ -385,6 +386,7 @@ void SimSession::collect() {
 RunSummary SimSession::summarise(double wallS) {
     RunSummary r;
     r.scenario = toString(options_.scenario);
+    r.outerLoop = options_.outerLoop;
     r.finalState = toString(controller_->supervisor().state());
     r.alarms = alarms_;
     const double n = static_cast<double>(std::max<std::int64_t>(1, samples_));

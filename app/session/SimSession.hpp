@@ -37,6 +37,8 @@ struct ScenarioOptions {
     double maxSimTimeS = 0.0;  ///< 0: the path's nominal duration plus margin
     /// From the start command on, pace the world to the wall clock and measure the loop.
     bool realTime = false;
+    /// Beyond the paper: close a slow loop from the tracker onto the cable lengths.
+    bool outerLoop = false;
 };
 
 /// The control loop's own timing in real-time mode (wall clock).
@@ -64,6 +66,7 @@ struct RunSeries {
 
 struct RunSummary {
     std::string scenario;
+    bool outerLoop = false;
     bool completed = false;  ///< the path's end was reached
     std::string finalState;
     std::vector<std::string> alarms;  ///< every alarm's text, in order

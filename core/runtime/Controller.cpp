@@ -164,6 +164,8 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     worker_ = std::make_unique<MacroPlanWorker>(config_, *plan_, clock_, options.planner);
     plannedThrough_ = -1;
     planFailed_ = false;
+    outerCorrectionM_.fill(0.0);
+    deviationSeeded_ = false;
     commandedCoarse_ = 0;
     arrivedIndex_ = -1;
     for (auto& q : quantisers_) q.reset();
@@ -261,8 +263,21 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
     auto& target = targetPulses_[static_cast<std::size_t>(coarseIndex) % targetPulses_.size()];
     devices::PulseCommand order;
     const double durationS = plan_->via().stepDurationS();
+    // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
+    // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
+    std::array<double, kCableCount> correctionM{};
+    if (options_.outerLoop && deviationSeeded_) {
+        const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
+        for (int i = 0; i < kCableCount; ++i) {
+            const double step =
+                options_.outerLoopGainPerS * durationS * (wanted[i] - outerCorrectionM_[i]);
+            const double limit = options_.outerLoopMaxRateMPerS * durationS;
+            correctionM[i] = std::isfinite(step) ? std::clamp(step, -limit, limit) : 0.0;
+        }
+    }
     for (int i = 0; i < kCableCount; ++i) {
-        const double deltaM = to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i];
+        const double deltaM =
+            to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i] + correctionM[i];
         const std::int64_t pulses = quantisers_[i].take(deltaM);
         target[i] = previous[i] + pulses;
         order.channels[i].pulses = static_cast<std::int32_t>(pulses);
@@ -279,6 +294,7 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
         refuse(formatted("winch command: %s", r.reason.c_str()));
         return;
     }
+    for (int i = 0; i < kCableCount; ++i) outerCorrectionM_[i] += correctionM[i];
     commandedCoarse_ = coarseIndex;
 }
 

@@ -47,6 +47,12 @@ struct ControllerOptions {
     /// Corner frequency of the low-pass on the cabin's deviation from its plan (see
     /// compensatedCabin()): the compensation follows slower deviations, not the vibration.
     double deviationFilterHz = 0.5;
+    /// Beyond the paper (DESIGN 3.10): a slow outer loop that corrects the cable lengths from
+    /// the tracker's cabin pose. Off by default, as in the paper's open-loop macro stage.
+    bool outerLoop = false;
+    double outerLoopGainPerS = 0.05;  ///< fraction of the deviation removed per second
+    /// Fastest correction of any cable: slow enough for the deviation low-pass to follow.
+    double outerLoopMaxRateMPerS = 0.0005;
 };
 
 /// What the console, the records and the scenario tests see of one cycle.
@@ -151,6 +157,7 @@ class Controller {
     std::array<std::array<std::int64_t, kCableCount>, MacroPlanWorker::kQueueCapacity>
         targetPulses_{};  ///< by coarse index % capacity
     int commandedCoarse_ = 0;
+    std::array<double, kCableCount> outerCorrectionM_{};  ///< applied so far, per cable
     int arrivedIndex_ = -1;
 
     // Latest device data.

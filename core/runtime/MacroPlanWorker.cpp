@@ -185,6 +185,21 @@ CoarsePlan MacroPlanWorker::planPoint(int index, double startS, double delayS) {
             plan.tensionTowerN[c] = cable.tensionTowerN;
         }
         plan.spreadN = result.spreadN;
+        const double steps[6] = {1e-4, 1e-4, 1e-4, 1e-5, 1e-5, 1e-5};  // m, rad
+        for (int j = 0; j < 6; ++j) {
+            Vec6 plus = plan.cabinPose;
+            Vec6 minus = plan.cabinPose;
+            plus[j] += steps[j];
+            minus[j] -= steps[j];
+            const StaticsResult a = planner_.statics().solve(plus);
+            const StaticsResult b = planner_.statics().solve(minus);
+            if (a.status != StaticsStatus::Ok || b.status != StaticsStatus::Ok) continue;
+            for (int c = 0; c < kCableCount; ++c)
+                plan.lengthJacobian(c, j) =
+                    (a.cables[static_cast<std::size_t>(c)].unstretchedLengthM -
+                     b.cables[static_cast<std::size_t>(c)].unstretchedLengthM) /
+                    (2.0 * steps[j]);
+        }
         plan.minTensionN = result.statics.minTensionN;
         plan.maxTensionN = result.statics.maxTensionN;
         haveTheta_ = true;

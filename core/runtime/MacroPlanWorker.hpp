@@ -61,6 +61,11 @@ struct CoarsePlan {
     /// of eq. 2) and at the tower top (what the winch holds, about w h_i more).
     std::array<double, kCableCount> tensionCabinN{};
     std::array<double, kCableCount> tensionTowerN{};
+    /// d L0 / d pose at the planned pose (columns x, y, z, psi, phi, theta; metres per metre
+    /// and per radian), by central differences of the exact statics: what the optional outer
+    /// loop uses to turn a measured cabin deviation into cable length corrections.
+    Eigen::Matrix<double, kCableCount, 6> lengthJacobian =
+        Eigen::Matrix<double, kCableCount, 6>::Zero();
     double spreadN = 0.0;  ///< max - min cabin-end tension
     double minTensionN = 0.0;
     double maxTensionN = 0.0;

@@ -67,6 +67,23 @@ TEST(PaperScenarios, RandomPlanningDelaysAreAbsorbedByJudgeAndWait) {
     EXPECT_LE(r.feedOrientationErrorArcmin.rms, 2.0);
 }
 
+TEST(PaperScenarios, OuterLoopBeyondThePaperBringsTheCabinCloserToItsPlan) {
+    app::ScenarioOptions open;
+    open.scenario = app::Scenario::Hold;
+    open.holdDurationS = 200.0;
+    app::ScenarioOptions closed = open;
+    closed.outerLoop = true;
+    const app::RunSummary a = runScenario(open);
+    const app::RunSummary b = runScenario(closed);
+    ASSERT_TRUE(a.completed && b.completed);
+    EXPECT_FALSE(a.outerLoop);
+    EXPECT_TRUE(b.outerLoop);
+    // The open-loop cabin keeps its centimetre error; the outer loop removes much of it...
+    EXPECT_LT(worstAxis(b.cabinErrorMm, false), 0.7 * worstAxis(a.cabinErrorMm, false));
+    // ...while the feed stays within the goal.
+    EXPECT_LE(worstAxis(b.feedErrorMm, true), 2.0);
+}
+
 TEST(PaperScenarios, StationKeepingInWind) {
     app::ScenarioOptions options;
     options.scenario = app::Scenario::Hold;
