@@ -274,17 +274,21 @@ void SimSession::collect() {
             recorder_->record(row);
         }
     }
-    if (s.newPlan) {
-        planMs_.push_back(s.lastPlan.planMs);
+    // Every plan received since the last cycle (several may arrive in one).
+    for (int k = lastRecordedPlan_ + 1; k <= s.plannedThroughIndex; ++k) {
+        const CoarsePlan* plan = controller_->planAt(k);
+        lastRecordedPlan_ = k;
+        if (plan == nullptr) continue;
+        planMs_.push_back(plan->planMs);
         if (recorder_) {
             records::PlannerRow row;
             row.timeS = now;
-            row.coarseIndex = s.lastPlan.index;
-            row.thetaRad = s.lastPlan.thetaRad;
-            row.planMs = s.lastPlan.planMs;
-            row.iterations = s.lastPlan.iterations;
-            row.evaluations = s.lastPlan.evaluations;
-            row.status = static_cast<std::int32_t>(s.lastPlan.status);
+            row.coarseIndex = plan->index;
+            row.thetaRad = plan->thetaRad;
+            row.planMs = plan->planMs;
+            row.iterations = plan->iterations;
+            row.evaluations = plan->evaluations;
+            row.status = static_cast<std::int32_t>(plan->status);
             recorder_->record(row);
         }
     }
@@ -296,6 +300,28 @@ void SimSession::collect() {
         recorder_->record(row);
     }
     lastSync_ = s.sync;
+    if (recorder_ && s.state != lastState_) {
+        records::EventRow row;
+        row.timeS = now;
+        row.kind = records::EventKind::Event;
+        row.code = static_cast<std::int32_t>(s.state);
+        row.setName("state");
+        std::string text =
+            std::string("state ") + toString(lastState_) + " -> " + toString(s.state);
+        row.setText(text);
+        recorder_->record(row);
+    }
+    lastState_ = s.state;
+    if (recorder_ && s.winchesCommanded) {
+        records::CommandRow c;
+        c.timeS = now;
+        for (int i = 0; i < kCableCount; ++i) {
+            c.winchPulses[i] = s.winchOrder.channels[i].pulses;
+            c.winchFrequencyHz[i] = s.winchOrder.channels[i].frequencyHz;
+        }
+        for (int i = 0; i < kLegCount; ++i) c.legSetpointM[i] = s.legTargetsM[i];
+        recorder_->record(c);
+    }
 
     const bool tracking = s.state == SupervisorState::Tracking;
     const bool started =
@@ -359,7 +385,7 @@ void SimSession::collect() {
         e.feedOrientationErrorRad = orientationError;
         e.trueError = true;
         recorder_->record(e);
-        if (s.legsCommanded) {
+        if (s.legsCommanded && !s.winchesCommanded) {
             records::CommandRow c;
             c.timeS = now;
             for (int i = 0; i < kLegCount; ++i) c.legSetpointM[i] = s.legTargetsM[i];

@@ -164,6 +164,8 @@ class SimSession {
     double nextSeriesS_ = 0.0;
     RunSeries series_;
     SyncOutput lastSync_;
+    SupervisorState lastState_ = SupervisorState::EStop;
+    int lastRecordedPlan_ = -1;
 };
 
 }  // namespace m3::app

@@ -295,6 +295,8 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
         return;
     }
     for (int i = 0; i < kCableCount; ++i) outerCorrectionM_[i] += correctionM[i];
+    snapshot_.winchOrder = order;
+    snapshot_.winchesCommanded = true;
     commandedCoarse_ = coarseIndex;
 }
 
@@ -454,6 +456,7 @@ void Controller::cycle() {
     const double now = clock_.nowS();
     const double dt = firstCycle_ ? 0.0 : std::max(0.0, now - lastCycleS_);
     snapshot_.legsCommanded = false;
+    snapshot_.winchesCommanded = false;
     readDevices(now);
     takePlans();
     updateArrival();

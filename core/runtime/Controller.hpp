@@ -68,6 +68,8 @@ struct ControllerSnapshot {
     Vec6 platformPose = Vec6::Zero();  ///< commanded, local frame
     Vec6 legTargetsM = Vec6::Zero();
     bool legsCommanded = false;
+    devices::PulseCommand winchOrder;  ///< the order sent to the winches this cycle
+    bool winchesCommanded = false;
     int plannedThroughIndex = -1;
     int arrivedIndex = -1;
     int commandedCoarseIndex = 0;
@@ -104,6 +106,8 @@ class Controller {
     void cycle();
 
     const ControllerSnapshot& snapshot() const { return snapshot_; }
+    /// The plan of coarse point `index` if received and still held (the newest 64).
+    const CoarsePlan* planAt(int index) const;
     /// The cabin pose the estimator gives for now (false before the first tracker sample).
     bool measuredCabin(Transform& out) const;
     const Supervisor& supervisor() const { return supervisor_; }
@@ -129,7 +133,6 @@ class Controller {
     void holdLegs(double nowS);
     void beginPreadjust(double nowS);
     Vec6 interpolatedCabinTarget() const;
-    const CoarsePlan* planAt(int index) const;
     void refuse(const SafetyText& reason);
 
     Config config_;

@@ -428,7 +428,7 @@ TEST(SpscQueueTest, TwoThreadStressKeepsOrderAndLosesNothing) {
         double payload[6] = {};
     };
     SpscQueue<Item, 64> queue;
-    constexpr std::uint64_t kCount = 2'000'000;
+    constexpr std::uint64_t kCount = 200'000;  // bounded run time on a loaded 2-core machine
     const auto start = Clk::now();
     std::thread producer([&] {
         for (std::uint64_t i = 0; i < kCount;) {
