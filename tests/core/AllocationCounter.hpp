@@ -1,7 +1,8 @@
 #pragma once
 // Replaces the global operator new/delete of the test executable that includes this header
-// (include it in exactly one file of an executable): gAllocations counts heap allocations so
-// that hot-path functions can be shown not to allocate.
+// (include it in exactly one file of an executable): gAllocations counts the calling thread's
+// heap allocations, so that hot-path functions can be shown not to allocate while other
+// threads (a planner worker, a record writer) go about their business.
 #include <cstdlib>
 #include <new>
 
@@ -9,7 +10,7 @@
 // (GCC cannot see that the replaced new and delete pair malloc with free.)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
-std::size_t gAllocations = 0;
+thread_local std::size_t gAllocations = 0;
 }
 void* operator new(std::size_t size) {
     ++gAllocations;

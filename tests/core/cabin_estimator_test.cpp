@@ -13,33 +13,7 @@
 #include <random>
 
 #include "core/stewart/RotationMath.hpp"
-
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-thread_local long tAllocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
+#include "tests/core/AllocationCounter.hpp"
 
 namespace m3 {
 namespace {
@@ -459,7 +433,7 @@ TEST(CabinEstimator, UpdatePredictAndHealthDoNotAllocate) {
     for (int k = 0; k < 2000; ++k)
         samples.push_back(sampleAt(k, k * kDt, tracker.measure(swingingCabin(k * kDt))));
     samples[900].pose.translation().x() += 0.1;  // an outlier on the way
-    const long before = tAllocations;
+    const long before = gAllocations;
     CabinPrediction p;
     double sum = 0.0;
     for (const TrackerSample& s : samples) {
@@ -467,7 +441,7 @@ TEST(CabinEstimator, UpdatePredictAndHealthDoNotAllocate) {
         estimator.predict(s.timestampS + 0.005, p);
         sum += estimator.health(s.timestampS + 0.005).ageS + p.pose.translation().x();
     }
-    EXPECT_EQ(tAllocations - before, 0);
+    EXPECT_EQ(gAllocations - before, 0);
     EXPECT_TRUE(std::isfinite(sum));
 }
 

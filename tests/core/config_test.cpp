@@ -279,7 +279,8 @@ TEST(ShippedConfig, Fast50mAnchorsFollowTheStudiedLayout) {
         EXPECT_EQ(a.z(), k % 2 == 0 ? 0.45 : 0.05);
         double azimuthDeg = radToDeg(std::atan2(a.y(), a.x()));
         if (azimuthDeg < -1e-9) azimuthDeg += 360.0;
-        EXPECT_NEAR(azimuthDeg, 30.0 + 120.0 * static_cast<double>(k / 2), 1e-3) << k;  // 6 decimals
+        EXPECT_NEAR(azimuthDeg, 30.0 + 120.0 * static_cast<double>(k / 2), 1e-3)
+            << k;  // 6 decimals
     }
 }
 

@@ -14,25 +14,11 @@
 #include "core/runtime/JudgeAndWait.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
 #include "core/trajectory/LineFeedPath.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/core/TestConfig.hpp"
 
 // Allocation counter for this thread: update() must not allocate. The replacement operators pair
 // malloc with free, which GCC's inliner mistakes for a new/free mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-thread_local long g_allocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3 {
 namespace {
@@ -294,12 +280,12 @@ TEST_F(JudgeAndWaitTest, UpdateDoesNotAllocate) {
     const ViaPointPlan plan = paperArc();
     JudgeAndWait judge(plan);
     SyncOutput out;
-    const long before = g_allocations;
+    const long before = gAllocations;
     for (int n = 0; n < 100'000; ++n) {
         const int planned = (n / 500) % 3 == 0 ? 1 + n / 2000 : plan.stepCount();  // some waits
         judge.update({kTrackerPeriodS, planned, plan.stepCount()}, out);
     }
-    EXPECT_EQ(g_allocations, before);
+    EXPECT_EQ(gAllocations, before);
     EXPECT_GT(out.waitCount, 0);
 }
 

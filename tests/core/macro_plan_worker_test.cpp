@@ -19,25 +19,11 @@
 #include "core/statics/MacroForwardKinematics.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
 #include "core/trajectory/LineFeedPath.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/core/TestConfig.hpp"
 
 // Allocation counter for the calling thread (the worker's own allocations are its business).
 // The replacement operators pair malloc with free, which GCC's inliner mistakes for a mismatch.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-thread_local long g_allocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3 {
 namespace {
@@ -157,7 +143,7 @@ TEST_F(MacroPlanWorkerTest, ConsumerPollingAtTenKilohertzGetsNotYetInsteadOfWait
     double longestPollS = 0.0;
     std::vector<double> pollS;
     pollS.reserve(20000);
-    const long allocationsBefore = g_allocations;
+    const long allocationsBefore = gAllocations;
     const auto start = Clk::now();
     while (secondsSince(start) < 1.0) {
         CoarsePlan plan;
@@ -182,7 +168,7 @@ TEST_F(MacroPlanWorkerTest, ConsumerPollingAtTenKilohertzGetsNotYetInsteadOfWait
     EXPECT_LT(longestPollS, 0.1);  // never the 0.3 s of a plan (generous for a busy machine)
     std::sort(pollS.begin(), pollS.end());
     EXPECT_LT(pollS[pollS.size() / 2], 50e-6);
-    EXPECT_EQ(g_allocations, allocationsBefore);  // poll and advance do not allocate
+    EXPECT_EQ(gAllocations, allocationsBefore);  // poll and advance do not allocate
 }
 
 TEST_F(MacroPlanWorkerTest, LookAheadBoundIsRespected) {

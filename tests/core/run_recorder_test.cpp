@@ -20,34 +20,8 @@
 #include "core/config/ConfigLoader.hpp"
 #include "core/config/ConfigToYaml.hpp"
 #include "core/records/RunReader.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/core/TestConfig.hpp"
-
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-thread_local long tAllocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3::records {
 namespace {
@@ -343,12 +317,12 @@ TEST(RunRecorder, OverflowIsCountedWithoutBlocking) {
 
     constexpr int kRows = 1000;
     int accepted = 0;
-    const long allocationsBefore = tAllocations;
+    const long allocationsBefore = gAllocations;
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < kRows; ++k) accepted += recorder.record(measurement(k * 0.001)) ? 1 : 0;
     const double elapsedS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_EQ(tAllocations - allocationsBefore, 0);  // record() never allocates
+    EXPECT_EQ(gAllocations - allocationsBefore, 0);  // record() never allocates
     // The writer took at most one row before it stuck on the lock.
     EXPECT_GE(accepted, 64);
     EXPECT_LE(accepted, 65);

@@ -16,36 +16,11 @@
 
 #include "core/devices/StewartController.hpp"
 #include "core/stewart/StewartKinematics.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/core/TestConfig.hpp"
 
 // Allocation counter for the hot-path checks (this test executable only). GCC cannot see that
 // the replaced new and delete pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-thread_local long tAllocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3 {
 namespace {
@@ -1134,7 +1109,7 @@ TEST(Supervisor, ChecksCommandsAndGatesDoNotAllocate) {
     GateResult g;
     SafetyText why;
     devices::PulseCommand cmd;
-    const long before = tAllocations;
+    const long before = gAllocations;
     for (int k = 0; k < 1000; ++k) {
         rig.tick();
         rig.sup.gateLegLengths(rig.in.legLengthsM, rig.t + 1e-4, g);
@@ -1150,7 +1125,7 @@ TEST(Supervisor, ChecksCommandsAndGatesDoNotAllocate) {
     rig.tick();
     rig.cmd(C::Reset);
     rig.cmd(C::EStop);
-    EXPECT_EQ(tAllocations - before, 0);
+    EXPECT_EQ(gAllocations - before, 0);
     EXPECT_EQ(rig.sup.state(), S::EStop);
 }
 

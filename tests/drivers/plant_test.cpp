@@ -16,33 +16,10 @@
 #include "drivers/sim/plant/CatenaryEnergy.hpp"
 #include "drivers/sim/plant/PlantModes.hpp"
 #include "drivers/sim/plant/RealTimePacer.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/drivers/plant_test_support.hpp"
 
 // Counts heap allocations so that step() can be shown not to allocate.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::size_t gAllocations = 0;
-}
-void* operator new(std::size_t size) {
-    ++gAllocations;
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    return operator new(size);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3::sim {
 namespace {

@@ -7,33 +7,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/integration/SessionFixture.hpp"
 
-namespace {
-thread_local std::size_t tAllocations = 0;
-}
 // GCC cannot see that the replaced new and delete pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-    ++tAllocations;
-    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-    return operator new(size);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace m3 {
 namespace {
@@ -53,9 +30,9 @@ TEST(ControlLoop, CyclesWhileTrackingDoNotAllocate) {
     int commanded = 0;
     for (int k = 0; k < 3000; ++k) {  // about 9 s of tracking, several coarse steps
         session.advanceWorldOnePeriod();
-        const std::size_t before = tAllocations;
+        const std::size_t before = gAllocations;
         session.controller().cycle();
-        allocations += tAllocations - before;
+        allocations += gAllocations - before;
         if (session.controller().snapshot().legsCommanded) ++commanded;
     }
     EXPECT_EQ(allocations, 0u);
