@@ -77,7 +77,8 @@ void addStaticsCommand(CLI::App& app, Context& context) {
                   {"feasible", r.feasible}};
         if (!r.feasible) json["reason"] = infeasibility(r, config);
         printJson(json);
-        if (!r.feasible) throw RefusedError("pose infeasible: " + json["reason"].get<std::string>());
+        if (!r.feasible)
+            throw RefusedError("pose infeasible: " + json["reason"].get<std::string>());
     });
 }
 

@@ -13,8 +13,8 @@ constexpr int kLegCount = 6;
 
 struct TowerConfig {
     double circleDiameterM = 50.0;
-    double heightM = 21.0;           ///< height of the cable exit point (tower top) above ground
-    double firstAzimuthDeg = 0.0;    ///< azimuth of tower 1 from global X, towers every 60 deg CCW
+    double heightM = 21.0;         ///< height of the cable exit point (tower top) above ground
+    double firstAzimuthDeg = 0.0;  ///< azimuth of tower 1 from global X, towers every 60 deg CCW
     std::array<Vec3, kCableCount> topsM{};  ///< derived: cable exit points in the global frame
 };
 
@@ -29,24 +29,25 @@ struct CableConfig {
 struct CabinConfig {
     double diameterM = 1.0;
     double massKg = 120.0;
-    Vec3 cogM{0.0, 0.0, 0.049};                  ///< cabin alone, cabin frame
-    std::array<Vec3, kCableCount> anchorsM{};    ///< cable i joins the cabin here (cabin frame)
+    Vec3 cogM{0.0, 0.0, 0.049};                ///< cabin alone, cabin frame
+    std::array<Vec3, kCableCount> anchorsM{};  ///< cable i joins the cabin here (cabin frame)
 };
 
 struct StewartConfig {
-    double totalMassKg = 37.3;         ///< everything of the platform the cabin carries
-    double movingMassKg = 12.0;        ///< feed platform + feed (moves with the platform frame)
+    double totalMassKg = 37.3;   ///< everything of the platform the cabin carries
+    double movingMassKg = 12.0;  ///< feed platform + feed (moves with the platform frame)
     Vec3 movingInertiaKgM2{0.3, 0.3, 0.5};  ///< principal inertia of the moving part about its CoG
-    Vec3 movingCogM{0.0, 0.0, -0.05};  ///< moving part's CoG in the platform frame
-    double legMassKg = 5.5;            ///< one electric cylinder
-    Vec3 fixedCogM{0.0, 0.0, -0.1};    ///< CoG of the non-moving part in the cabin frame
+    Vec3 movingCogM{0.0, 0.0, -0.05};       ///< moving part's CoG in the platform frame
+    double legMassKg = 5.5;                 ///< one electric cylinder
+    Vec3 fixedCogM{0.0, 0.0, -0.1};         ///< CoG of the non-moving part in the cabin frame
     double baseJointCircleDiameterM = 0.72;
     double platformJointCircleDiameterM = 0.28;
     double basePairSeparationDeg = 33.0;      ///< central angle between the joints of one base pair
     double platformPairSeparationDeg = 31.0;  ///< same for the platform pairs
-    double basePairAzimuthDeg = 0.0;          ///< azimuth of the first base pair's centre (base frame)
-    Vec3 baseOriginInCabinM{0.0, 0.0, 0.0};   ///< T_base: the base frame in the cabin frame
-    double baseJointZM = 0.0;      ///< z of the base joints in the base frame (derived: home at mid-stroke)
+    double basePairAzimuthDeg = 0.0;  ///< azimuth of the first base pair's centre (base frame)
+    Vec3 baseOriginInCabinM{0.0, 0.0, 0.0};  ///< T_base: the base frame in the cabin frame
+    double baseJointZM =
+        0.0;  ///< z of the base joints in the base frame (derived: home at mid-stroke)
     double platformJointZM = 0.0;  ///< z of the platform joints in the platform frame
     double actuatorBasicLengthM = 0.1461;
     double strokeM = 0.254;
@@ -79,9 +80,9 @@ struct TrackerConfig {
 };
 
 struct ReflectorConfig {
-    double radiusM = 30.0;        ///< spherical reflector radius R
-    double focalRatio = 0.466;    ///< F / R
-    Vec3 centreM{0.0, 0.0, 30.0}; ///< O', the reflector's centre of curvature, global frame
+    double radiusM = 30.0;         ///< spherical reflector radius R
+    double focalRatio = 0.466;     ///< F / R
+    Vec3 centreM{0.0, 0.0, 30.0};  ///< O', the reflector's centre of curvature, global frame
     double maxZenithDeg = 40.0;
     double latitudeDeg = 25.0 + 39.0 / 60.0 + 11.0 / 3600.0;
     double longitudeDeg = 106.0 + 51.0 / 60.0 + 24.0 / 3600.0;
@@ -93,11 +94,11 @@ struct ReflectorConfig {
 struct PlannerConfig {
     double thetaMinDeg = -30.0;  ///< bracket the theta search never leaves
     double thetaMaxDeg = 30.0;
-    double maxThetaStepDeg = 2.0;     ///< continuity bound between consecutive via points
-    double scanStepDeg = 1.0;         ///< coarse scan that brackets the optimum
-    double toleranceDeg = 1e-4;       ///< NLopt x tolerance
-    double enumerationStepDeg = 0.01; ///< the paper's baseline grid
-    double maxConditionNumber = 1e4;  ///< cond(A) above this is refused as near-singular
+    double maxThetaStepDeg = 2.0;      ///< continuity bound between consecutive via points
+    double scanStepDeg = 1.0;          ///< coarse scan that brackets the optimum
+    double toleranceDeg = 1e-4;        ///< NLopt x tolerance
+    double enumerationStepDeg = 0.01;  ///< the paper's baseline grid
+    double maxConditionNumber = 1e4;   ///< cond(A) above this is refused as near-singular
     double cabinTiltFraction = 0.35;   ///< share of the feed's tilt taken by the cabin
 };
 

@@ -377,8 +377,8 @@ class Parser {
 
     strict_yaml::Reader reader_;
     std::map<std::string, OpenMap> maps_;  ///< checked maps by path ("" the top level)
-    std::map<std::string, int> lines_;  ///< field path -> line of its key (parent's if absent)
-    std::set<std::string> given_;       ///< field paths present in the file
+    std::map<std::string, int> lines_;     ///< field path -> line of its key (parent's if absent)
+    std::set<std::string> given_;          ///< field paths present in the file
 };
 
 }  // namespace

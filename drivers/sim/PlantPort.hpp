@@ -9,7 +9,7 @@
 namespace m3::sim {
 
 class PlantPort {
-public:
+  public:
     virtual ~PlantPort() = default;
 
     /// Simulated time of the plant's last completed step (s).
