@@ -163,7 +163,6 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     sync_ = std::make_unique<JudgeAndWait>(*plan_);
     worker_ = std::make_unique<MacroPlanWorker>(config_, *plan_, clock_, options.planner);
     plannedThrough_ = -1;
-    planFailed_ = false;
     outerCorrectionM_.fill(0.0);
     deviationSeeded_ = false;
     commandedCoarse_ = 0;
@@ -218,15 +217,11 @@ void Controller::readDevices(double nowS) {
 void Controller::takePlans() {
     if (!worker_) return;
     CoarsePlan plan;
-    snapshot_.newPlan = false;
     while (true) {
         const PlanPoll poll = worker_->poll(plan);
         if (poll != PlanPoll::Ready) break;
         plans_[static_cast<std::size_t>(plan.index) % plans_.size()] = plan;
-        snapshot_.lastPlan = plan;
-        snapshot_.newPlan = true;
         if (plan.status != ThetaPlanStatus::Ok) {
-            planFailed_ = true;
             refuse(formatted("planner: coarse point %d infeasible: %s", plan.index, plan.reason));
             break;
         }
@@ -234,7 +229,6 @@ void Controller::takePlans() {
         if (plan.index == 0) {
             // N_0: the winch encoders' zero stands for the lengths at homing, which the
             // session calibrates to N_0's planned lengths; nothing to move.
-            targetPulses_[0].fill(0);
             for (int i = 0; i < kCableCount; ++i)
                 targetPulses_[0][i] = drivesFeedback_.encoderCounts[i];
             supervisor_.notify(SupervisorEvent::PathLoaded, clock_.nowS());

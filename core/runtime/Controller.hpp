@@ -73,8 +73,6 @@ struct ControllerSnapshot {
     int plannedThroughIndex = -1;
     int arrivedIndex = -1;
     int commandedCoarseIndex = 0;
-    CoarsePlan lastPlan;     ///< newest plan received
-    bool newPlan = false;    ///< lastPlan arrived this cycle
     double loopUs = 0.0;     ///< wall time of this cycle's computation
     SafetyText lastRefusal;  ///< the newest refusal (command, gate), for the console
     std::uint64_t latestAlarmSequence = 0;
@@ -153,7 +151,6 @@ class Controller {
     std::unique_ptr<MacroPlanWorker> worker_;
     std::array<CoarsePlan, MacroPlanWorker::kQueueCapacity> plans_{};  ///< by index % capacity
     int plannedThrough_ = -1;
-    bool planFailed_ = false;
 
     // Winches: pulses issued per cable since homing, and the totals at each commanded point.
     std::array<devices::PulseQuantiser, kCableCount> quantisers_;

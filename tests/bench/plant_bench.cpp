@@ -23,32 +23,10 @@
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 #include "drivers/sim/plant/Plant.hpp"
+#include "tests/drivers/plant_test_support.hpp"
 
 namespace m3::sim {
 namespace {
-
-struct ZenithStart {
-    Vec6 cabinPose;
-    std::array<double, kCableCount> lengthsM{};
-};
-
-ZenithStart zenithStart(const Config& config) {
-    const CabinTarget target =
-        cabinTargetFromFeed(zenithFocalPoint(config.reflector), Vec3::UnitZ(), config.stewart,
-                            config.planner.cabinTiltFraction);
-    ThetaPlanner planner(config, ThetaMethod::Nlopt);
-    ThetaPlanInput input;
-    input.positionM = target.positionM;
-    input.psiRad = target.psiRad;
-    input.phiRad = target.phiRad;
-    ThetaPlanOutput output;
-    planner.update(input, output);
-    ZenithStart start;
-    start.cabinPose << target.positionM, target.psiRad, target.phiRad, output.thetaRad;
-    const StaticsResult statics = CabinStatics(config).solve(start.cabinPose);
-    for (int i = 0; i < kCableCount; ++i) start.lengthsM[i] = statics.cables[i].unstretchedLengthM;
-    return start;
-}
 
 void BM_PlantSimulatedSecond(benchmark::State& state) {
     const bool legsActive = state.range(0) != 0;
@@ -58,7 +36,7 @@ void BM_PlantSimulatedSecond(benchmark::State& state) {
     settings.wind.meanSpeedMPerS = 1.2;
     settings.timing.substeps = substeps;
     Plant plant(PlantParameters::draw(config, settings, 1));
-    const ZenithStart start = zenithStart(config);
+    const test::PlannedStart start = test::plannedStart(config);  // zenith
     const StewartGeometry& geometry = plant.stewartGeometry();
     const Vec6 homeLegs = inverseKinematics(geometry, geometry.homePose);
     if (!plant.settle(start.lengthsM, homeLegs, start.cabinPose).ok) {
