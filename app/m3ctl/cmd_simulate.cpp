@@ -20,6 +20,7 @@ struct SimulateArgs {
     bool realTime = false;
     bool outerLoop = false;
     double holdS = 120.0;
+    double rampS = ViaPointConfig{}.rampS;
     std::string plannerDelay;
     std::string outDir;
 };
@@ -141,6 +142,11 @@ void addSimulateCommand(CLI::App& app, Context& context) {
                   "beyond the paper: correct the cable lengths from the tracker (off: open loop)");
     cmd->add_flag("--real-time", args->realTime,
                   "pace the world to the wall clock from the start; measure the loop's timing");
+    cmd->add_option("--ramp", args->rampS,
+                    "smooth start and stop: seconds over which the feed reaches its speed "
+                    "(0: the paper's start at full speed)")
+        ->check(CLI::Range(0.0, 60.0))
+        ->capture_default_str();
     cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long to keep station (s)")
         ->check(CLI::Range(1.0, 86400.0))
         ->capture_default_str();
@@ -158,6 +164,7 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         options.realTime = args->realTime;
         options.outerLoop = args->outerLoop;
         options.holdDurationS = args->holdS;
+        options.rampS = requireFinite(args->rampS, "--ramp");
         if (!args->plannerDelay.empty()) {
             const std::vector<double> d = parseNumberList(args->plannerDelay, 2, "--planner-delay");
             if (d[0] < 0.0 || d[1] < d[0] || d[1] > 60.0)

@@ -225,6 +225,7 @@ bool SimSession::loadScenarioPath(std::string& reason) {
     ControllerOptions options;
     options.preadjust = options_.preadjust;
     options.outerLoop = options_.outerLoop;
+    options.via.rampS = options_.rampS;
     options.planner.minDelayS = options_.plannerDelayMinS;
     options.planner.maxDelayS = options_.plannerDelayMaxS;
     options.planner.delaySeed = options_.seed;

@@ -32,6 +32,8 @@ struct ScenarioOptions {
     double plannerDelayMinS = 0.0;
     double plannerDelayMaxS = 0.0;
     double holdDurationS = 120.0;
+    /// The feed's smooth start and stop (ViaPointConfig::rampS); 0: the paper's abrupt start.
+    double rampS = ViaPointConfig{}.rampS;
     /// Where run.sqlite goes; empty: no record.
     std::string recordPath;
     double maxSimTimeS = 0.0;  ///< 0: the path's nominal duration plus margin

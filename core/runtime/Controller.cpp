@@ -110,6 +110,8 @@ CommandResult Controller::command(OperatorCommand command) {
             haveLegTargets_ = false;
             for (auto& q : quantisers_) q.reset();
             commandedCoarse_ = 0;
+            partsSent_ = 0;
+            issuedPulses_.fill(0);
             arrivedIndex_ = -1;
             break;
         }
@@ -166,6 +168,7 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     outerCorrectionM_.fill(0.0);
     deviationSeeded_ = false;
     commandedCoarse_ = 0;
+    partsSent_ = 0;
     arrivedIndex_ = -1;
     for (auto& q : quantisers_) q.reset();
     worker_->start();
@@ -230,7 +233,7 @@ void Controller::takePlans() {
             // N_0: the winch encoders' zero stands for the lengths at homing, which the
             // session calibrates to N_0's planned lengths; nothing to move.
             for (int i = 0; i < kCableCount; ++i)
-                targetPulses_[0][i] = drivesFeedback_.encoderCounts[i];
+                targetPulses_[0][i] = issuedPulses_[i] = drivesFeedback_.encoderCounts[i];
             supervisor_.notify(SupervisorEvent::PathLoaded, clock_.nowS());
         }
     }
@@ -248,50 +251,116 @@ void Controller::updateArrival() {
     if (arrived) arrivedIndex_ = std::max(arrivedIndex_, commandedCoarse_);
 }
 
-void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
-    const CoarsePlan* from = planAt(coarseIndex - 1);
-    const CoarsePlan* to = planAt(coarseIndex);
-    if (from == nullptr || to == nullptr) return;
-    const auto& previous =
-        targetPulses_[static_cast<std::size_t>(coarseIndex - 1) % targetPulses_.size()];
-    auto& target = targetPulses_[static_cast<std::size_t>(coarseIndex) % targetPulses_.size()];
-    devices::PulseCommand order;
-    const double durationS = plan_->via().stepDurationS();
-    // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
-    // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
-    std::array<double, kCableCount> correctionM{};
-    if (options_.outerLoop && deviationSeeded_) {
-        const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
-        for (int i = 0; i < kCableCount; ++i) {
-            const double step =
-                options_.outerLoopGainPerS * durationS * (wanted[i] - outerCorrectionM_[i]);
-            const double limit = options_.outerLoopMaxRateMPerS * durationS;
-            correctionM[i] = std::isfinite(step) ? std::clamp(step, -limit, limit) : 0.0;
+int Controller::winchPartsOfStep(int step) const {
+    if (plan_->stepAtCruise(step)) return 1;
+    const double stepS = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
+                         plan_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+    const double period = std::max(1e-3, options_.winchOrderPeriodInRampsS);
+    return std::clamp(static_cast<int>(std::ceil(stepS / period - 1e-9)), 1, kMaxPartsPerStep);
+}
+
+double Controller::partStartProgress(int step, int part, int parts) const {
+    const int first = plan_->fineIndexOfCoarse(step);
+    if (part <= 0) return first;
+    if (part >= parts) return plan_->fineIndexOfCoarse(step + 1);
+    // Parts of equal motion time: the winches' speed changes by the same small amount at each.
+    const double t0 = plan_->motionTimeAt(first);
+    const double t1 = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1));
+    return plan_->progressAtMotionTime(t0 + (t1 - t0) * part / parts);
+}
+
+void Controller::commandDueWinchOrders(double nowS) {
+    const double progress = snapshot_.sync.fineProgress;
+    // While the feed moves, a part (the whole step at cruise) is ordered winchOrderLeadS before
+    // the feed reaches its start, so that the card has it before the previous part runs out and
+    // the pulse train never pauses (a pause is a velocity dip that shakes the cabin). Held at a
+    // synchronised point, the feed must have left it. Never beyond what is planned.
+    const bool moving = snapshot_.sync.status == SyncStatus::Moving;
+    const double dueMotionS =
+        plan_->motionTimeAt(progress) + (moving ? std::max(0.0, options_.winchOrderLeadS) : 0.0);
+    while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount()) {
+        const int step = commandedCoarse_;
+        const int parts = winchPartsOfStep(step);
+        const double start = partStartProgress(step, partsSent_, parts);
+        const bool left = progress > start + 1e-9;
+        if (!left && !(moving && dueMotionS > plan_->motionTimeAt(start))) return;
+        if (!commandWinchPart(step, partsSent_, parts, nowS)) return;
+        if (++partsSent_ == parts) {
+            partsSent_ = 0;
+            commandedCoarse_ = step + 1;
         }
     }
+}
+
+bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
+    const CoarsePlan* from = planAt(step);
+    const CoarsePlan* to = planAt(step + 1);
+    if (from == nullptr || to == nullptr) return false;
+    const auto& previous = targetPulses_[static_cast<std::size_t>(step) % targetPulses_.size()];
+    auto& target = targetPulses_[static_cast<std::size_t>(step + 1) % targetPulses_.size()];
+    const double fineFrom = partStartProgress(step, part, parts);
+    const double fineTo = partStartProgress(step, part + 1, parts);
+    // The cable lengths change linearly along the step; fine points are even along it.
+    const double share = (fineTo - fineFrom) / plan_->finePerStep();
+    // The part's duration under the feed's time law: the winches run at the feed's speed.
+    const double durationS =
+        std::max(1e-3, plan_->motionTimeAt(fineTo) - plan_->motionTimeAt(fineFrom));
+    if (part == 0) {
+        // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
+        // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
+        stepCorrectionM_.fill(0.0);
+        if (options_.outerLoop && deviationSeeded_) {
+            const double stepS = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
+                                 plan_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+            const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
+            for (int i = 0; i < kCableCount; ++i) {
+                const double correction =
+                    options_.outerLoopGainPerS * stepS * (wanted[i] - outerCorrectionM_[i]);
+                const double limit = options_.outerLoopMaxRateMPerS * stepS;
+                stepCorrectionM_[i] =
+                    std::isfinite(correction) ? std::clamp(correction, -limit, limit) : 0.0;
+            }
+        }
+    }
+    devices::PulseCommand order;
+    std::array<devices::PulseQuantiser, kCableCount> quantisers = quantisers_;
+    std::array<std::int64_t, kCableCount> pulses{};
     for (int i = 0; i < kCableCount; ++i) {
         const double deltaM =
-            to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i] + correctionM[i];
-        const std::int64_t pulses = quantisers_[i].take(deltaM);
-        target[i] = previous[i] + pulses;
-        order.channels[i].pulses = static_cast<std::int32_t>(pulses);
+            (to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i] + stepCorrectionM_[i]) *
+            share;
+        pulses[i] = quantisers[i].take(deltaM);
+        order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
+        // The exact rate, not the rounded count over the duration: rounded counts make the
+        // speed jump by a pulse per part in patterns whose frequencies sweep through the
+        // cabin's modes in a ramp. The card carries its phase while pulses are pending, so the
+        // train stays within a pulse of the ideal; the count's remainder rides in the pending.
         order.channels[i].frequencyHz =
-            pulses == 0 ? 0.0 : std::max(1.0, std::abs(static_cast<double>(pulses)) / durationS);
+            pulses[i] == 0
+                ? 0.0
+                : std::max(1.0, std::abs(cableUnits_.pulsesFromMetres(deltaM)) / durationS);
     }
     SafetyText reason;
     if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
         refuse(reason);
-        return;
+        return false;
     }
     const devices::Result r = drives_.command(order);
     if (!r.ok()) {
         refuse(formatted("winch command: %s", r.reason.c_str()));
-        return;
+        return false;
     }
-    for (int i = 0; i < kCableCount; ++i) outerCorrectionM_[i] += correctionM[i];
+    // Sent: only now do the quantisers' remainders and the totals move on.
+    quantisers_ = quantisers;
+    for (int i = 0; i < kCableCount; ++i) {
+        if (part == 0) target[i] = previous[i];
+        target[i] += pulses[i];
+        issuedPulses_[i] += pulses[i];
+        outerCorrectionM_[i] += stepCorrectionM_[i] * share;
+    }
     snapshot_.winchOrder = order;
     snapshot_.winchesCommanded = true;
-    commandedCoarse_ = coarseIndex;
+    return true;
 }
 
 // Why the deviation filter. The platform's moving mass m (the feed platform and the legs'
@@ -306,7 +375,7 @@ void Controller::commandWinchesTowards(int coarseIndex, double nowS) {
 // leaves the modes their damping; the deviation (model and calibration errors, wind) changes
 // slowly, so the low-pass costs little accuracy. The vibration it leaves is micrometres.
 Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
-    const Vec6 planned = interpolatedCabinTarget();
+    const Vec6 planned = plan_ && sync_ ? plannedCabinAt(winchProgressCoarse()) : Vec6::Zero();
     if (!plan_ || planned == Vec6::Zero()) return estimate;
     const Transform plan = poseToTransform(planned);
     Vec6 measured;
@@ -390,16 +459,51 @@ void Controller::beginPreadjust(double nowS) {
     }
 }
 
-Vec6 Controller::interpolatedCabinTarget() const {
-    if (!plan_ || !sync_) return Vec6::Zero();
-    const int k = snapshot_.sync.coarseIndex;
+Vec6 Controller::plannedCabinAt(double coarseProgress) const {
+    if (!plan_) return Vec6::Zero();
+    const int k = std::clamp(static_cast<int>(std::floor(coarseProgress)), 0, plan_->stepCount());
     const CoarsePlan* a = planAt(k);
     const CoarsePlan* b = planAt(std::min(k + 1, plan_->stepCount()));
     if (a == nullptr) return Vec6::Zero();
     if (b == nullptr) return a->cabinPose;
-    const double within =
-        (snapshot_.sync.fineProgress - plan_->fineIndexOfCoarse(k)) / plan_->finePerStep();
-    return a->cabinPose + std::clamp(within, 0.0, 1.0) * (b->cabinPose - a->cabinPose);
+    return a->cabinPose + std::clamp(coarseProgress - k, 0.0, 1.0) * (b->cabinPose - a->cabinPose);
+}
+
+Vec6 Controller::interpolatedCabinTarget() const {
+    if (!plan_ || !sync_) return Vec6::Zero();
+    return plannedCabinAt(snapshot_.sync.fineProgress / plan_->finePerStep());
+}
+
+bool Controller::winchFractionOfStep(int step, double& fraction) const {
+    if (step < 0 || step >= plan_->stepCount() || commandedCoarse_ < step) return false;
+    const CoarsePlan* a = planAt(step);
+    const CoarsePlan* b = planAt(step + 1);
+    if (a == nullptr || b == nullptr) return false;
+    // The pulse totals at N_step are complete once every part of the step before was ordered.
+    const auto& base = targetPulses_[static_cast<std::size_t>(step) % targetPulses_.size()];
+    double along = 0.0;
+    double span = 0.0;
+    for (int i = 0; i < kCableCount; ++i) {
+        const double d =
+            cableUnits_.pulsesFromMetres(b->unstretchedLengthsM[i] - a->unstretchedLengthsM[i]);
+        along += (d >= 0.0 ? 1.0 : -1.0) *
+                 static_cast<double>(drivesFeedback_.encoderCounts[i] - base[i]);
+        span += std::abs(d);
+    }
+    if (!(span >= 1.0)) return false;  // the cables do not move in this step (a hold)
+    fraction = along / span;
+    return std::isfinite(fraction);
+}
+
+double Controller::winchProgressCoarse() const {
+    const double feedProgress = snapshot_.sync.fineProgress / plan_->finePerStep();
+    const int k = snapshot_.sync.coarseIndex;
+    double fraction = 0.0;
+    if (!winchFractionOfStep(k, fraction)) return feedProgress;
+    double before = 0.0;
+    if (fraction < 0.0 && winchFractionOfStep(k - 1, before))
+        return (k - 1) + std::clamp(before, 0.0, 1.0);  // still finishing the step before
+    return k + std::clamp(fraction, 0.0, 1.0);
 }
 
 void Controller::streamLegs(const Vec6& requestedM, double nowS) {
@@ -475,11 +579,10 @@ void Controller::cycle() {
         in.cableTensionN[i] = current != nullptr
                                   ? current->tensionCabinN[i]
                                   : 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
-        const auto& target =
-            targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
+        // Pulses the card has emitted that the shaft has not followed.
         const double lagPulses =
             plannedThrough_ >= 0
-                ? static_cast<double>(target[i] - drivesFeedback_.pendingPulses[i] -
+                ? static_cast<double>(issuedPulses_[i] - drivesFeedback_.pendingPulses[i] -
                                       drivesFeedback_.encoderCounts[i])
                 : 0.0;
         in.winchFollowingErrorM[i] = cableUnits_.metresFromPulses(lagPulses);
@@ -511,10 +614,7 @@ void Controller::cycle() {
         progress.arrivedIndex = arrivedIndex_;
         sync_->update(progress, snapshot_.sync);
         const int k = snapshot_.sync.coarseIndex;
-        const bool leftK = snapshot_.sync.fineProgress > plan_->fineIndexOfCoarse(k) + 1e-9;
-        if (verdict.allowWinchMotion && leftK && commandedCoarse_ < k + 1 &&
-            k + 1 <= plannedThrough_)
-            commandWinchesTowards(k + 1, now);
+        if (verdict.allowWinchMotion) commandDueWinchOrders(now);
         if (worker_) worker_->advance(k);
         if (snapshot_.sync.status == SyncStatus::Finished && before == SupervisorState::Tracking) {
             supervisor_.notify(SupervisorEvent::PathDone, now);

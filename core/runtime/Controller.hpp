@@ -7,7 +7,8 @@
 //   feed frame (eq. 3-4 as DESIGN 3.5 reads it) -> platform pose in the local frame
 //   (preadjustment offset while preadjusting) -> Stewart IK -> supervisor gate -> legs
 //   winches: when the feed leaves synchronised point N_k, the pulses that take every cable
-//   from N_k's to N_{k+1}'s unstretched length, spread over the nominal step duration
+//   from N_k's to N_{k+1}'s unstretched length, spread over the step's duration (in the smooth
+//   start and stop, the step is ordered in parts, each at the feed's speed there)
 //   supervisor: operator commands, limits, alarms; nothing reaches an actuator past its gates
 //
 // The macro stage is open loop, as in the paper: the winches follow the planned lengths.
@@ -53,6 +54,12 @@ struct ControllerOptions {
     double outerLoopGainPerS = 0.05;  ///< fraction of the deviation removed per second
     /// Fastest correction of any cable: slow enough for the deviation low-pass to follow.
     double outerLoopMaxRateMPerS = 0.0005;
+    /// Motion time between winch orders in the feed's start and stop ramps (one order per
+    /// coarse step at cruise).
+    double winchOrderPeriodInRampsS = 0.02;
+    /// A winch order goes out this long (motion time) before the feed reaches its start: more
+    /// than one control period, so the card never runs dry between orders.
+    double winchOrderLeadS = 0.005;
 };
 
 /// What the console, the records and the scenario tests see of one cycle.
@@ -122,15 +129,37 @@ class Controller {
     void readDevices(double nowS);
     void takePlans();
     void updateArrival();
-    void commandWinchesTowards(int coarseIndex, double nowS);
+    /// Winch orders the feed's progress has made due (see commandWinchPart).
+    void commandDueWinchOrders(double nowS);
+    /// One order of step `step` (N_step -> N_step+1) cut in `parts` parts of equal motion time:
+    /// the part's pulses at the frequency that spreads them over the part's duration under the
+    /// feed's time law. False (nothing sent, nothing counted) when refused.
+    bool commandWinchPart(int step, int part, int parts, double nowS);
+    /// One order per step at cruise (the paper's); in a ramp, one per winchOrderPeriodInRampsS
+    /// of motion, so that the winches' speed follows the feed's S-curve closely rather than in
+    /// 1 s stairs (each stair a velocity step that kicks the cabin's modes).
+    int winchPartsOfStep(int step) const;
+    /// Fine progress at which part `part` of `parts` of step `step` begins.
+    double partStartProgress(int step, int part, int parts) const;
+    static constexpr int kMaxPartsPerStep = 1000;
     bool computePlatformPose(const FeedTarget& feed, Vec6& poseLocal);
-    /// The cabin pose the compensation uses: the planned pose plus the measured deviation
-    /// from it, low-passed (second order, critically damped).
+    /// The cabin pose the compensation uses: the planned pose where the winches are (so that
+    /// their servo lag, which changes in the ramps and at waits, is fed forward rather than
+    /// filtered) plus the measured deviation from it, low-passed (second order, critically
+    /// damped).
     Transform compensatedCabin(const Transform& estimate, double dtS);
     void streamLegs(const Vec6& lengthsM, double nowS);
     void holdLegs(double nowS);
     void beginPreadjust(double nowS);
+    /// The planned cabin pose at the feed's progress: where the cabin should be now.
     Vec6 interpolatedCabinTarget() const;
+    /// The planned cabin pose at fractional coarse progress (linear between plans).
+    Vec6 plannedCabinAt(double coarseProgress) const;
+    /// How far along the plan the winches are (coarse index + fraction), from their encoders:
+    /// the pulse-weighted share of step k's length changes already wound. The feed's progress
+    /// when that is unknown (a hold, a plan not at hand).
+    double winchProgressCoarse() const;
+    bool winchFractionOfStep(int step, double& fraction) const;
     void refuse(const SafetyText& reason);
 
     Config config_;
@@ -155,9 +184,12 @@ class Controller {
     // Winches: pulses issued per cable since homing, and the totals at each commanded point.
     std::array<devices::PulseQuantiser, kCableCount> quantisers_;
     std::array<std::array<std::int64_t, kCableCount>, MacroPlanWorker::kQueueCapacity>
-        targetPulses_{};  ///< by coarse index % capacity
-    int commandedCoarse_ = 0;
-    std::array<double, kCableCount> outerCorrectionM_{};  ///< applied so far, per cable
+        targetPulses_{};       ///< by coarse index % capacity
+    int commandedCoarse_ = 0;  ///< the last point every part of whose step was ordered
+    int partsSent_ = 0;        ///< parts of step commandedCoarse_ ordered so far
+    std::array<std::int64_t, kCableCount> issuedPulses_{};  ///< ordered since homing
+    std::array<double, kCableCount> outerCorrectionM_{};    ///< applied so far, per cable
+    std::array<double, kCableCount> stepCorrectionM_{};     ///< of the step being ordered
     int arrivedIndex_ = -1;
 
     // Latest device data.

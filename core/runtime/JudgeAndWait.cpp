@@ -82,23 +82,22 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
     const int perStep = plan_.finePerStep();
     const int steps = plan_.stepCount();
     const int last = plan_.lastFineIndex();
-    const double periodS = plan_.finePeriodS();
 
-    double remaining = input.dtS / periodS;  // fine intervals this cycle may still cover
+    double remainingS = input.dtS;  // motion time this cycle may still cover
     bool held = false;
     while (!state_.finished) {
         if (atSynchronisedPoint()) {
             const int k = state_.fineIndex / perStep;
             const WaitCause cause = causeAt(k, steps, input);
             if (cause != WaitCause::None) {
-                beginOrContinueWait(k, cause, remaining * periodS);
+                beginOrContinueWait(k, cause, remainingS);
                 held = true;
                 break;
             }
             if (state_.waiting) {
                 // Released in this cycle: the macro side was seen ready at the cycle's end, so
                 // the whole cycle was held and the feed moves on from the next one.
-                beginOrContinueWait(k, state_.cause, remaining * periodS);
+                beginOrContinueWait(k, state_.cause, remainingS);
                 endWait();
                 state_.finished = k == steps;
                 break;
@@ -108,23 +107,28 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
                 break;
             }
         }
-        if (!(remaining > 0.0)) break;
-        const int nextSync = (state_.fineIndex / perStep + 1) * perStep;
-        const double toNextSync = (nextSync - state_.fineIndex) - state_.fraction;
-        if (remaining < toNextSync) {
-            const double total = state_.fraction + remaining;
-            const double whole = std::floor(total);
-            state_.fineIndex += static_cast<int>(whole);
-            state_.fraction = total - whole;
-            if (state_.fineIndex >= nextSync) {  // roundoff at the edge: land on the point
+        if (!(remainingS > 0.0)) break;
+        const int nextSync = std::min((state_.fineIndex / perStep + 1) * perStep, last);
+        const double syncMotionS = plan_.motionTimeAt(nextSync);
+        const double toNextSyncS = syncMotionS - state_.motionS;
+        if (remainingS < toNextSyncS) {
+            state_.motionS += remainingS;
+            const double progress = plan_.progressAtMotionTime(state_.motionS);
+            const double whole = std::floor(progress);
+            state_.fineIndex = std::max(state_.fineIndex, static_cast<int>(whole));
+            state_.fraction = std::max(0.0, progress - state_.fineIndex);
+            if (state_.fraction >= 1.0 || state_.fineIndex >= nextSync) {
+                // Roundoff at the edge: land on the point.
                 state_.fineIndex = nextSync;
                 state_.fraction = 0.0;
+                state_.motionS = syncMotionS;
             }
             break;
         }
-        state_.fineIndex = std::min(nextSync, last);
+        state_.fineIndex = nextSync;
         state_.fraction = 0.0;
-        remaining -= toNextSync;
+        state_.motionS = syncMotionS;
+        remainingS -= std::max(0.0, toNextSyncS);
     }
     fill(state_.finished ? SyncStatus::Finished : (held ? SyncStatus::Waiting : SyncStatus::Moving),
          output);
@@ -150,6 +154,9 @@ void JudgeAndWait::fill(SyncStatus status, SyncOutput& output) const {
     output.endedWaitCoarseIndex = state_.endedWaitCoarseIndex;
     output.endedWaitS = state_.endedWaitS;
     output.elapsedS = state_.elapsedS;
+    output.motionS = state_.motionS;
+    output.feedRate =
+        state_.finished || state_.waiting ? 0.0 : plan_.timeLaw().rateAt(state_.motionS);
 }
 
 }  // namespace m3

@@ -21,7 +21,8 @@
 // and the wait is counted and timed. Consequently the micro side is never inside step k unless
 // N_{k+1} was planned and the winches had reached N_k when it entered: it cannot run ahead.
 //
-// Time. Each update advances the fine progress by dtS / finePeriod, crossing as many
+// Time. Each update advances the feed's motion time by dtS and its fine progress along the plan's
+// time law (nominal speed between a smooth start and stop, FeedTimeLaw), crossing as many
 // synchronised points as the rule allows within the cycle (the inputs are the macro side's
 // state at the end of the cycle). Time held at a synchronised point is wait time: the held part
 // of the cycle in which the micro side arrives, every cycle in which the rule says no, and the
@@ -75,6 +76,8 @@ struct SyncOutput {
     int endedWaitCoarseIndex = -1;
     double endedWaitS = 0.0;
     double elapsedS = 0.0;  ///< sum of dtS since the start
+    double motionS = 0.0;   ///< time the feed has spent moving (elapsed less the waits)
+    double feedRate = 0.0;  ///< the time law's speed now, a fraction of the nominal (0 .. 1)
 };
 
 class JudgeAndWait {
@@ -116,6 +119,7 @@ class JudgeAndWait {
         int endedWaitCoarseIndex = -1;
         double endedWaitS = 0.0;
         double elapsedS = 0.0;
+        double motionS = 0.0;  ///< motion time at fineIndex + fraction
     };
 
     ViaPointPlan plan_;

@@ -26,6 +26,8 @@ ViaPointPlan::ViaPointPlan(std::shared_ptr<const FeedPath> path, const Config& c
         throw std::invalid_argument("via points: fine points per coarse step must be >= 1");
     if (!std::isfinite(via.speedMPerS) || !(via.speedMPerS > 0.0))
         throw std::invalid_argument("via points: speed must be a finite number > 0");
+    if (!std::isfinite(via.rampS) || via.rampS < 0.0)
+        throw std::invalid_argument("via points: ramp duration must be a finite number >= 0");
     const double lengthM = path_->lengthM();
     if (!std::isfinite(lengthM) || lengthM < 0.0)
         throw std::invalid_argument("via points: the path length is not finite");
@@ -47,13 +49,42 @@ ViaPointPlan::ViaPointPlan(std::shared_ptr<const FeedPath> path, const Config& c
         point.index = i;
         point.sM =
             hold ? 0.0 : (i == stepCount_ ? lengthM : std::min(i * via.coarseSpacingM, lengthM));
-        point.nominalTimeS = i * via.stepDurationS();
+        point.nominalTimeS = hold ? i * via.stepDurationS() : point.sM / via.speedMPerS;
         const FeedPathPoint at = path_->at(point.sM);
         point.feed = FeedTarget{at.positionM, at.axis};
         point.cabin = cabinTargetFromFeed(at.positionM, at.axis, config.stewart,
                                           config.planner.cabinTiltFraction);
         coarse_.push_back(point);
     }
+    timeLaw_ = FeedTimeLaw(coarse_.back().nominalTimeS, hold ? 0.0 : via.rampS);
+}
+
+double ViaPointPlan::nominalTimeAt(double fineProgress) const {
+    const double last = lastFineIndex();
+    const double p = fineProgress > 0.0 ? std::min(fineProgress, last) : 0.0;  // NaN -> 0
+    const int step = std::min(static_cast<int>(p / via_.finePerCoarse), stepCount_ - 1);
+    const double t0 = coarse_[static_cast<std::size_t>(step)].nominalTimeS;
+    const double t1 = coarse_[static_cast<std::size_t>(step) + 1].nominalTimeS;
+    return t0 + (t1 - t0) * (p - fineIndexOfCoarse(step)) / via_.finePerCoarse;
+}
+
+double ViaPointPlan::progressAtNominalTime(double nominalS) const {
+    const double total = nominalDurationS();
+    const double t = nominalS > 0.0 ? std::min(nominalS, total) : 0.0;
+    // Every step but the last takes the full step duration.
+    const int step =
+        std::min(static_cast<int>(t / via_.stepDurationS()), std::max(0, stepCount_ - 1));
+    const double t0 = coarse_[static_cast<std::size_t>(step)].nominalTimeS;
+    const double t1 = coarse_[static_cast<std::size_t>(step) + 1].nominalTimeS;
+    const double within = t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+    return fineIndexOfCoarse(step) + within * via_.finePerCoarse;
+}
+
+bool ViaPointPlan::stepAtCruise(int step) const {
+    const int k = std::clamp(step, 0, stepCount_ - 1);
+    return timeLaw_.atCruise(
+        timeLaw_.motionAt(coarse_[static_cast<std::size_t>(k)].nominalTimeS),
+        timeLaw_.motionAt(coarse_[static_cast<std::size_t>(k) + 1].nominalTimeS));
 }
 
 double ViaPointPlan::fineSM(int fineIndex) const {
@@ -72,7 +103,7 @@ FineViaPoint ViaPointPlan::fine(int fineIndex) const {
     point.coarseStep = point.index / via_.finePerCoarse;
     point.fineInStep = point.index - point.coarseStep * via_.finePerCoarse;
     point.sM = fineSM(point.index);
-    point.nominalTimeS = point.index * finePeriodS_;
+    point.nominalTimeS = nominalTimeAt(point.index);
     const FeedPathPoint at = path_->at(point.sM);
     point.feed = FeedTarget{at.positionM, at.axis};
     return point;

@@ -7,14 +7,17 @@
 //
 // Placement along the path: N_i at s_i = min(i * spacing, L), so every step is exactly one
 // spacing long except the last, which carries the remainder (L - (M-1) spacing, in (0, spacing]).
-// Every step has finePerCoarse fine points at the fixed fine period, so the feed moves at the
-// nominal speed except in a short last step. A hold (path without length) is cut into
-// ceil(holdDuration / nominal step duration) steps of zero length at its point.
+// Every step has finePerCoarse fine points evenly spaced along it. Nominal time is path length
+// over the nominal speed (the short last step is passed in proportionally less time); the feed's
+// time law (FeedTimeLaw: smooth start and stop over via.rampS) maps it to motion time, which is
+// what judge-and-wait runs on. A hold (path without length) is cut into
+// ceil(holdDuration / nominal step duration) steps of zero length at its point, without ramps.
 #include <memory>
 #include <vector>
 
 #include "core/config/Config.hpp"
 #include "core/trajectory/FeedPath.hpp"
+#include "core/trajectory/FeedTimeLaw.hpp"
 #include "core/trajectory/ViaPoints.hpp"
 
 namespace m3 {
@@ -37,9 +40,27 @@ class ViaPointPlan {
     int lastFineIndex() const { return stepCount_ * via_.finePerCoarse; }
     /// Fine index of the synchronised point N_i: i * finePerCoarse.
     int fineIndexOfCoarse(int coarseIndex) const { return coarseIndex * via_.finePerCoarse; }
+    /// Fine period of a full-length step at the nominal speed.
     double finePeriodS() const { return finePeriodS_; }
-    /// Time to run the whole plan without a wait.
-    double nominalDurationS() const { return lastFineIndex() * finePeriodS_; }
+    /// Path length over the nominal speed (a hold: its steps times the step duration).
+    double nominalDurationS() const { return coarse_.back().nominalTimeS; }
+    /// Time to run the whole plan without a wait: nominal plus the ramps.
+    double motionDurationS() const { return timeLaw_.motionDurationS(); }
+    const FeedTimeLaw& timeLaw() const { return timeLaw_; }
+
+    /// Nominal time at fractional fine progress (linear within each step), and its inverse;
+    /// both clamp to the plan.
+    double nominalTimeAt(double fineProgress) const;
+    double progressAtNominalTime(double nominalS) const;
+    /// Motion time at fractional fine progress (the time law applied), and its inverse.
+    double motionTimeAt(double fineProgress) const {
+        return timeLaw_.motionAt(nominalTimeAt(fineProgress));
+    }
+    double progressAtMotionTime(double motionS) const {
+        return progressAtNominalTime(timeLaw_.nominalAt(motionS));
+    }
+    /// Whether the feed runs at the nominal speed throughout step `step` (not in a ramp).
+    bool stepAtCruise(int step) const;
 
     const CoarseViaPoint& coarse(int index) const {
         return coarse_[static_cast<std::size_t>(index)];
@@ -60,6 +81,7 @@ class ViaPointPlan {
     int stepCount_ = 0;
     double finePeriodS_ = 0.0;
     std::vector<CoarseViaPoint> coarse_;
+    FeedTimeLaw timeLaw_;
 };
 
 }  // namespace m3

@@ -29,14 +29,21 @@ class JudgeAndWaitTest : public ::testing::Test {
   protected:
     Config config = test::fiftyMetreModel();
 
+    /// The rule is tested on the paper's timing: full speed from the first instant, so that
+    /// N_k is due at exactly k s (the smooth start and stop have tests of their own below).
+    static ViaPointConfig paperTiming() {
+        ViaPointConfig via;
+        via.rampS = 0.0;
+        return via;
+    }
     /// 10 steps of 5 mm along +X: N_k at 5 k mm, fine period 10 ms, nominal 10 s.
-    ViaPointPlan shortLine() const {
+    ViaPointPlan shortLine(const ViaPointConfig& via = paperTiming()) const {
         LinePath line;
         line.lengthM = 0.05;
-        return ViaPointPlan(std::make_shared<LineFeedPath>(config.reflector, line), config);
+        return ViaPointPlan(std::make_shared<LineFeedPath>(config.reflector, line), config, via);
     }
-    ViaPointPlan paperArc() const {
-        return ViaPointPlan(std::make_shared<ArcFeedPath>(config.reflector), config);
+    ViaPointPlan paperArc(const ViaPointConfig& via = paperTiming()) const {
+        return ViaPointPlan(std::make_shared<ArcFeedPath>(config.reflector), config, via);
     }
     static MacroProgress ahead(const ViaPointPlan& plan, double dtS = kTrackerPeriodS) {
         return {dtS, plan.stepCount(), plan.stepCount()};
@@ -62,9 +69,9 @@ TEST_F(JudgeAndWaitTest, NoWaitsWhenTheMacroSideIsAlwaysAhead) {
     EXPECT_EQ(out.totalWaitS, 0.0);
     EXPECT_EQ(out.coarseIndex, plan.stepCount());
     EXPECT_DOUBLE_EQ(out.pathFraction, 1.0);
-    // 1257 s of fine points at 10 ms, reached within one tracker period.
+    // The arc's 6.283 m at 5 mm/s, reached within one tracker period.
     EXPECT_NEAR(out.elapsedS, plan.nominalDurationS(), kTrackerPeriodS);
-    EXPECT_NEAR(out.elapsedS, 1257.0, kTrackerPeriodS);
+    EXPECT_NEAR(out.elapsedS, 2.0 * kPi * 4.0 / 4.0 / 0.005, kTrackerPeriodS);
 }
 
 TEST_F(JudgeAndWaitTest, MacroSideJustInTimeCausesNoWait) {

@@ -306,9 +306,9 @@ TEST_F(MacroPlanWorkerTest, VirtualTimeRunsAreDeterministicAndRespectTheSchedule
     EXPECT_EQ(a.totalWaitS, b.totalWaitS);
     EXPECT_EQ(a.elapsedS, b.elapsedS);
     // Planning takes 1 s per point on average, as long as a step: waits must occur, and the
-    // run takes the nominal 63 s plus the waits.
+    // run takes the nominal 63 s and the smooth start and stop, plus the waits.
     EXPECT_GT(a.waitCount, 0);
-    EXPECT_NEAR(a.elapsedS, plan.nominalDurationS() + a.totalWaitS, 2 * kTrackerPeriodS);
+    EXPECT_NEAR(a.elapsedS, plan.motionDurationS() + a.totalWaitS, 2 * kTrackerPeriodS);
     std::vector<CoarsePlan> other;
     const SyncOutput c = simulateRun(config, plan, 6, other);
     EXPECT_NE(c.totalWaitS, a.totalWaitS);

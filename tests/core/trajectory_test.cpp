@@ -159,7 +159,14 @@ TEST_F(TrajectoryTest, NominalTimingIsThePapers) {
     EXPECT_NEAR(plan.via().stepDurationS(), 1.0, 1e-15);  // 5 mm at 5 mm/s
     EXPECT_NEAR(plan.finePeriodS(), 0.010, 1e-15);        // 100 fine points per step
     EXPECT_EQ(plan.lastFineIndex(), kArcSteps * 100);
-    EXPECT_NEAR(plan.nominalDurationS(), kArcSteps * 1.0, 1e-9);  // 21 min
+    // 21 min: the arc's length at 5 mm/s (its short last step in proportionally less time),
+    // and the smooth start and stop add one ramp duration of motion.
+    EXPECT_NEAR(plan.nominalDurationS(), arc->lengthM() / 0.005, 1e-9);
+    const double lastStepM = plan.coarse(kArcSteps).sM - plan.coarse(kArcSteps - 1).sM;
+    EXPECT_LT(lastStepM, 0.005);
+    EXPECT_NEAR(plan.coarse(kArcSteps).nominalTimeS - plan.coarse(kArcSteps - 1).nominalTimeS,
+                lastStepM / 0.005, 1e-9);
+    EXPECT_NEAR(plan.motionDurationS(), plan.nominalDurationS() + plan.via().rampS, 1e-9);
     EXPECT_EQ(plan.fine(12345).coarseStep, 123);
     EXPECT_EQ(plan.fine(12345).fineInStep, 45);
 }
