@@ -220,7 +220,30 @@ std::shared_ptr<const FeedPath> SimSession::scenarioPath() const {
     return nullptr;
 }
 
+bool SimSession::settleAtHome(SupervisorState state, double settleS) {
+    // Commanded to the home pose (the positioning move done) and given settleS there.
+    const Vec6 homeLegs = inverseKinematics(controller_->stewart(), config_.stewart.homePose);
+    double atHomeS = 0.0;
+    for (double t = 0.0; t < 60.0; t += 0.1) {
+        advance(0.1);
+        const ControllerSnapshot& s = controller_->snapshot();
+        const bool atHome = controller_->supervisor().state() == state &&
+                            (s.legTargetsM - homeLegs).cwiseAbs().maxCoeff() < 1e-6;
+        atHomeS = atHome ? atHomeS + 0.1 : 0.0;
+        if (atHomeS >= settleS) return true;
+    }
+    return false;
+}
+
 bool SimSession::loadScenarioPath(std::string& reason) {
+    // The paper's line starts from the cabin as the tracker sees it with the platform at home:
+    // wait for the positioning move to end and the cabin to settle before measuring it.
+    if (options_.scenario == Scenario::PaperLine && !settleAtHome(SupervisorState::Homed, 2.0)) {
+        reason = std::string("platform not at home: state ") +
+                 toString(controller_->supervisor().state()) +
+                 "; last refusal: " + controller_->snapshot().lastRefusal.c_str();
+        return false;
+    }
     path_ = scenarioPath();
     ControllerOptions options;
     options.preadjust = options_.preadjust;
@@ -236,17 +259,7 @@ bool SimSession::loadScenarioPath(std::string& reason) {
         reason = r.reason.c_str();
         return false;
     }
-    const Vec6 homeLegs = inverseKinematics(controller_->stewart(), config_.stewart.homePose);
-    double atHomeS = 0.0;
-    for (double t = 0.0; t < 60.0; t += 0.1) {
-        advance(0.1);
-        // Commanded to home, and given a second to settle there.
-        const ControllerSnapshot& s = controller_->snapshot();
-        const bool atHome = controller_->supervisor().state() == SupervisorState::Ready &&
-                            (s.legTargetsM - homeLegs).cwiseAbs().maxCoeff() < 1e-6;
-        atHomeS = atHome ? atHomeS + 0.1 : 0.0;
-        if (atHomeS >= 1.0) return true;
-    }
+    if (settleAtHome(SupervisorState::Ready, 1.0)) return true;
     reason = std::string("path not ready: state ") + toString(controller_->supervisor().state()) +
              "; last refusal: " + controller_->snapshot().lastRefusal.c_str();
     return false;

@@ -124,6 +124,9 @@ class SimSession {
 
   private:
     void cycleOnce();
+    /// Runs the world until the legs have been commanded to the home pose in `state` for
+    /// settleS (false after a minute).
+    bool settleAtHome(SupervisorState state, double settleS);
     void collect();
     RunSummary summarise(double wallS);
     std::shared_ptr<const FeedPath> scenarioPath() const;

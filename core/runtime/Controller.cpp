@@ -14,8 +14,9 @@ namespace {
 // Leg moves the controller makes on its own (going home, the preadjustment's fastest form)
 // stay this far inside the actuators' speed and acceleration limits.
 constexpr double kLegRateMargin = 0.9;
-// Speed of the positioning move to the home pose after homing.
+// Peak speed and acceleration of the positioning move to the home pose after homing.
 constexpr double kPositioningSpeedMPerS = 0.02;
+constexpr double kPositioningAccelMPerS2 = 0.02;
 
 std::array<devices::PulseQuantiser, kCableCount> makeQuantisers(const devices::CableUnits& units) {
     return {devices::PulseQuantiser(units), devices::PulseQuantiser(units),
@@ -75,6 +76,11 @@ devices::Result Controller::activateDevices() {
     return devices::Result::success();
 }
 
+void Controller::stopWinches() {
+    drives_.stop();
+    partRatePulsesPerS_.fill(0.0);  // nothing pending any more
+}
+
 void Controller::refuse(const SafetyText& reason) {
     snapshot_.lastRefusal = reason;
 }
@@ -94,7 +100,7 @@ CommandResult Controller::command(OperatorCommand command) {
         }
         case OperatorCommand::Disable:
         case OperatorCommand::EStop:
-            drives_.stop();
+            stopWinches();
             legs_.disable();
             if (worker_ && command == OperatorCommand::EStop) worker_->stop();
             break;
@@ -119,12 +125,12 @@ CommandResult Controller::command(OperatorCommand command) {
             beginPreadjust(now);
             break;
         case OperatorCommand::Hold:
-            drives_.stop();
+            stopWinches();
             break;
         case OperatorCommand::Resume:
             break;
         case OperatorCommand::Abort:
-            drives_.stop();
+            stopWinches();
             if (worker_) worker_->stop();
             worker_.reset();
             sync_.reset();
@@ -269,15 +275,15 @@ double Controller::partStartProgress(int step, int part, int parts) const {
     return plan_->progressAtMotionTime(t0 + (t1 - t0) * part / parts);
 }
 
-void Controller::commandDueWinchOrders(double nowS) {
+void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     const double progress = snapshot_.sync.fineProgress;
     // While the feed moves, a part (the whole step at cruise) is ordered winchOrderLeadS before
     // the feed reaches its start, so that the card has it before the previous part runs out and
     // the pulse train never pauses (a pause is a velocity dip that shakes the cabin). Held at a
     // synchronised point, the feed must have left it. Never beyond what is planned.
     const bool moving = snapshot_.sync.status == SyncStatus::Moving;
-    const double dueMotionS =
-        plan_->motionTimeAt(progress) + (moving ? std::max(0.0, options_.winchOrderLeadS) : 0.0);
+    const double leadS = std::max(options_.winchOrderLeadS, 2.5 * cyclePeriodS);
+    const double dueMotionS = plan_->motionTimeAt(progress) + (moving ? leadS : 0.0);
     while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount()) {
         const int step = commandedCoarse_;
         const int parts = winchPartsOfStep(step);
@@ -302,9 +308,14 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     const double fineTo = partStartProgress(step, part + 1, parts);
     // The cable lengths change linearly along the step; fine points are even along it.
     const double share = (fineTo - fineFrom) / plan_->finePerStep();
-    // The part's duration under the feed's time law: the winches run at the feed's speed.
-    const double durationS =
+    // The order goes out a little before the part begins (the lead); the card then emits what
+    // is left of the previous part at the new frequency too. So the frequency spreads the rest
+    // of the previous part, as scheduled, and this part over the time until this part's end:
+    // the train keeps to the schedule through a ramp instead of drifting ahead of it.
+    const double partS =
         std::max(1e-3, plan_->motionTimeAt(fineTo) - plan_->motionTimeAt(fineFrom));
+    const double leadS = std::max(
+        0.0, plan_->motionTimeAt(fineFrom) - plan_->motionTimeAt(snapshot_.sync.fineProgress));
     if (part == 0) {
         // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
         // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
@@ -325,6 +336,7 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     devices::PulseCommand order;
     std::array<devices::PulseQuantiser, kCableCount> quantisers = quantisers_;
     std::array<std::int64_t, kCableCount> pulses{};
+    std::array<double, kCableCount> rates{};
     for (int i = 0; i < kCableCount; ++i) {
         const double deltaM =
             (to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i] + stepCorrectionM_[i]) *
@@ -333,12 +345,12 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
         order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
         // The exact rate, not the rounded count over the duration: rounded counts make the
         // speed jump by a pulse per part in patterns whose frequencies sweep through the
-        // cabin's modes in a ramp. The card carries its phase while pulses are pending, so the
-        // train stays within a pulse of the ideal; the count's remainder rides in the pending.
+        // cabin's modes in a ramp. The card carries its phase while pulses are pending.
+        const double idealPulses = cableUnits_.pulsesFromMetres(deltaM);
+        const double heldPulses = partRatePulsesPerS_[i] * leadS + idealPulses;
+        rates[i] = idealPulses / partS;
         order.channels[i].frequencyHz =
-            pulses[i] == 0
-                ? 0.0
-                : std::max(1.0, std::abs(cableUnits_.pulsesFromMetres(deltaM)) / durationS);
+            pulses[i] == 0 ? 0.0 : std::max(1.0, std::abs(heldPulses) / (leadS + partS));
     }
     SafetyText reason;
     if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
@@ -352,6 +364,8 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     }
     // Sent: only now do the quantisers' remainders and the totals move on.
     quantisers_ = quantisers;
+    for (int i = 0; i < kCableCount; ++i)
+        if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];  // 0 pulses: the card keeps on
     for (int i = 0; i < kCableCount; ++i) {
         if (part == 0) target[i] = previous[i];
         target[i] += pulses[i];
@@ -602,7 +616,7 @@ void Controller::cycle() {
     SafetyVerdict verdict;
     supervisor_.check(in, now, verdict);
     if (before != verdict.state) {
-        if (!verdict.allowWinchMotion) drives_.stop();
+        if (!verdict.allowWinchMotion) stopWinches();
         if (!verdict.drivesEnabled) legs_.disable();
     }
 
@@ -614,7 +628,7 @@ void Controller::cycle() {
         progress.arrivedIndex = arrivedIndex_;
         sync_->update(progress, snapshot_.sync);
         const int k = snapshot_.sync.coarseIndex;
-        if (verdict.allowWinchMotion) commandDueWinchOrders(now);
+        if (verdict.allowWinchMotion) commandDueWinchOrders(now, dt);
         if (worker_) worker_->advance(k);
         if (snapshot_.sync.status == SyncStatus::Finished && before == SupervisorState::Tracking) {
             supervisor_.notify(SupervisorEvent::PathDone, now);
@@ -642,13 +656,20 @@ void Controller::cycle() {
             }
         }
     } else if (state == SupervisorState::Homed || state == SupervisorState::Ready) {
-        // Positioning move to the home pose after homing, at a gentle leg speed.
+        // Positioning move to the home pose after homing: gentle, and smooth at both ends.
         const Vec6 homeLegs = inverseKinematics(stewart_, homePose());
         const Vec6 from = haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_;
-        const double step = kPositioningSpeedMPerS * std::max(dt, 1e-4);
-        Vec6 next = from + (homeLegs - from).cwiseMax(-step).cwiseMin(step);
-        if (verdict.allowLegMotion && (homeLegs - from).cwiseAbs().maxCoeff() > 1e-7)
-            streamLegs(next, now);
+        if (!verdict.allowLegMotion) {
+            positioning_.clear();
+        } else if ((homeLegs - from).cwiseAbs().maxCoeff() > 1e-7 || positioning_.active()) {
+            if (!positioning_.active() || positioning_.target() != homeLegs)
+                positioning_.plan(from, homeLegs, kPositioningSpeedMPerS, kPositioningAccelMPerS2,
+                                  now);
+            streamLegs(positioning_.sample(now), now);
+            if (positioning_.finished(now)) positioning_.clear();
+        }
+    } else {
+        positioning_.clear();
     }
     if (havePose && verdict.allowLegMotion) {
         snapshot_.platformPose = pose;

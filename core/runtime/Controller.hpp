@@ -29,6 +29,7 @@
 #include "core/runtime/Clock.hpp"
 #include "core/runtime/JudgeAndWait.hpp"
 #include "core/runtime/MacroPlanWorker.hpp"
+#include "core/runtime/PositioningMove.hpp"
 #include "core/runtime/Supervisor.hpp"
 #include "core/stewart/StewartGeometry.hpp"
 #include "core/trajectory/ViaPointPlan.hpp"
@@ -57,9 +58,9 @@ struct ControllerOptions {
     /// Motion time between winch orders in the feed's start and stop ramps (one order per
     /// coarse step at cruise).
     double winchOrderPeriodInRampsS = 0.02;
-    /// A winch order goes out this long (motion time) before the feed reaches its start: more
-    /// than one control period, so the card never runs dry between orders.
-    double winchOrderLeadS = 0.005;
+    /// A winch order goes out this long (motion time) before the feed reaches its start, and at
+    /// least two and a half control periods, so the card never runs dry between orders.
+    double winchOrderLeadS = 0.01;
 };
 
 /// What the console, the records and the scenario tests see of one cycle.
@@ -127,10 +128,12 @@ class Controller {
 
   private:
     void readDevices(double nowS);
+    /// The winches stop where they are (the card discards what is pending).
+    void stopWinches();
     void takePlans();
     void updateArrival();
     /// Winch orders the feed's progress has made due (see commandWinchPart).
-    void commandDueWinchOrders(double nowS);
+    void commandDueWinchOrders(double nowS, double cyclePeriodS);
     /// One order of step `step` (N_step -> N_step+1) cut in `parts` parts of equal motion time:
     /// the part's pulses at the frequency that spreads them over the part's duration under the
     /// feed's time law. False (nothing sent, nothing counted) when refused.
@@ -190,6 +193,8 @@ class Controller {
     std::array<std::int64_t, kCableCount> issuedPulses_{};  ///< ordered since homing
     std::array<double, kCableCount> outerCorrectionM_{};    ///< applied so far, per cable
     std::array<double, kCableCount> stepCorrectionM_{};     ///< of the step being ordered
+    /// Signed pulse rate each channel's last order was scheduled at (0 after a stop).
+    std::array<double, kCableCount> partRatePulsesPerS_{};
     int arrivedIndex_ = -1;
 
     // Latest device data.
@@ -218,6 +223,7 @@ class Controller {
     Vec6 deviationRate_ = Vec6::Zero();
     bool deviationSeeded_ = false;
 
+    PositioningMove positioning_;  ///< to the home pose, in Homed and Ready
     bool homingRequested_ = false;
     double lastCycleS_ = 0.0;
     bool firstCycle_ = true;

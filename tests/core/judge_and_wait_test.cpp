@@ -283,6 +283,70 @@ TEST_F(JudgeAndWaitTest, RefusesInvalidInputWithoutChangingState) {
     EXPECT_EQ(out.fineProgress, 0.0);
 }
 
+TEST_F(JudgeAndWaitTest, TheFeedStartsAndStopsOnTheSmoothTimeLaw) {
+    // The product's timing: a 2 s S-curve at each end of the 10 s line.
+    const ViaPointPlan plan = shortLine(ViaPointConfig{});
+    ASSERT_EQ(plan.via().rampS, 2.0);
+    JudgeAndWait judge(plan);
+    SyncOutput out;
+    const double fineSpacing = fineSpacingM(plan);
+    const double nominalSpeed = plan.via().speedMPerS;
+    // The largest change of speed per cycle the S-curve allows: 1.5 v / ramp per second.
+    const double maxSpeedChange = 1.5 * nominalSpeed / plan.via().rampS * kTrackerPeriodS;
+    double previousProgress = 0.0;
+    double previousSpeed = 0.0;
+    double topSpeed = 0.0;
+    int cycles = 0;
+    while (judge.update(ahead(plan), out) != SyncStatus::Finished) {
+        const double speed = (out.fineProgress - previousProgress) * fineSpacing / kTrackerPeriodS;
+        ASSERT_LE(std::abs(speed - previousSpeed), maxSpeedChange * 1.001 + 1e-12) << cycles;
+        ASSERT_NEAR(speed, nominalSpeed * out.feedRate, maxSpeedChange) << cycles;
+        topSpeed = std::max(topSpeed, speed);
+        previousSpeed = speed;
+        previousProgress = out.fineProgress;
+        ASSERT_LT(++cycles, 100'000);
+    }
+    EXPECT_NEAR(topSpeed, nominalSpeed, 1e-9);
+    EXPECT_LT(previousSpeed, 0.01 * nominalSpeed);  // it arrives at rest
+    EXPECT_EQ(out.feedRate, 0.0);
+    EXPECT_EQ(out.waitCount, 0);
+    // The whole line takes its nominal 10 s plus one ramp duration of motion.
+    EXPECT_NEAR(plan.motionDurationS(), 12.0, 1e-12);
+    EXPECT_NEAR(out.elapsedS, plan.motionDurationS(), kTrackerPeriodS);
+    EXPECT_NEAR(out.motionS, plan.motionDurationS(), 1e-9);
+}
+
+TEST_F(JudgeAndWaitTest, AWaitInsideTheRampHoldsItsClock) {
+    // N_1 is not planned in time: the feed waits there, in the middle of a 4 s start ramp
+    // (which spans the first two steps), and goes on afterwards from the same point of the time
+    // law, continuously.
+    ViaPointConfig via;
+    via.rampS = 4.0;
+    const ViaPointPlan plan = shortLine(via);
+    ASSERT_GT(plan.timeLaw().rateAt(plan.motionTimeAt(plan.fineIndexOfCoarse(1))), 0.4);
+    JudgeAndWait judge(plan);
+    SyncOutput out;
+    FeedTarget previous = plan.desiredFeedAt(0.0);
+    double maxStepM = 0.0;
+    for (int n = 0; n < 330 * 6; ++n) {
+        const int planned = n < 330 * 4 ? 1 : plan.stepCount();
+        judge.update({kTrackerPeriodS, planned, plan.stepCount()}, out);
+        maxStepM = std::max(maxStepM, (out.desiredFeed.positionM - previous.positionM).norm());
+        previous = out.desiredFeed;
+        if (n == 330 * 4 - 1) {
+            ASSERT_EQ(out.status, SyncStatus::Waiting);
+            EXPECT_EQ(out.fineIndex, plan.fineIndexOfCoarse(1));
+            EXPECT_EQ(out.feedRate, 0.0);
+            // Motion time at N_1 on the time law, whatever the wait.
+            EXPECT_NEAR(out.motionS, plan.motionTimeAt(plan.fineIndexOfCoarse(1)), 1e-12);
+        }
+    }
+    EXPECT_EQ(out.waitCount, 1);
+    EXPECT_NEAR(out.elapsedS, out.motionS + out.totalWaitS, 1e-9);
+    // No jump: within what the nominal speed covers in one cycle.
+    EXPECT_LE(maxStepM, plan.via().speedMPerS * kTrackerPeriodS + 1e-12);
+}
+
 TEST_F(JudgeAndWaitTest, UpdateDoesNotAllocate) {
     const ViaPointPlan plan = paperArc();
     JudgeAndWait judge(plan);

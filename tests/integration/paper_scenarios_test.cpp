@@ -51,6 +51,34 @@ TEST(PaperScenarios, LinePreadjustmentTamesTheInitialCoupling) {
     EXPECT_GE(b.cabinPeakToPeakFirst20sMm, 2.0 * a.cabinPeakToPeakFirst20sMm);
     EXPECT_GT(worstAxis(b.feedErrorMm, true), worstAxis(a.feedErrorMm, true));
     EXPECT_LE(worstAxis(a.feedErrorMm, true), 2.0);
+    // With it (and the smooth start), the feed errs no more in the initial phase than after.
+    EXPECT_LE(a.feedPeakInitialMm, a.feedPeakSteadyMm);
+}
+
+TEST(PaperScenarios, TheInitialPhaseIsNoWorseThanTheSteadyOneForOtherMachinesToo) {
+    // Other draws of the plant's errors and noise. A peak is resolved to about the tracker's
+    // noise (5 um, 1 sigma), which is the margin allowed; the start-up kick of the paper's
+    // abrupt start is 50 times that.
+    for (std::uint64_t seed : {2u, 3u, 4u}) {
+        app::ScenarioOptions options;
+        options.scenario = app::Scenario::PaperLine;
+        options.seed = seed;
+        const app::RunSummary r = runScenario(options);
+        ASSERT_TRUE(r.completed) << seed;
+        EXPECT_LE(r.feedPeakInitialMm, r.feedPeakSteadyMm + 0.005) << "seed " << seed;
+    }
+}
+
+TEST(PaperScenarios, ThePapersAbruptStartKicksTheCabin) {
+    // Without the smooth start (the paper's start at full speed) the winches' and the
+    // platform's velocity step rings the cabin's modes: the initial phase is the worst one.
+    app::ScenarioOptions options;
+    options.scenario = app::Scenario::PaperLine;
+    options.rampS = 0.0;
+    const app::RunSummary r = runScenario(options);
+    ASSERT_TRUE(r.completed);
+    EXPECT_GT(r.feedPeakInitialMm, 2.0 * r.feedPeakSteadyMm);
+    EXPECT_LE(worstAxis(r.feedErrorMm, true), 2.0);  // still within the goal
 }
 
 TEST(PaperScenarios, RandomPlanningDelaysAreAbsorbedByJudgeAndWait) {
