@@ -37,6 +37,7 @@ Json summaryJson(const app::RunSummary& r) {
         {"scenario", r.scenario},
         {"completed", r.completed},
         {"outer_loop", r.outerLoop},
+        {"ramp_s", r.rampS},
         {"final_state", r.finalState},
         {"cabin_error_mm", axes(r.cabinErrorMm)},
         {"feed_error_mm", axes(r.feedErrorMm)},

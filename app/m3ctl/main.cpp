@@ -39,7 +39,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // CLI11 prints the message (and --help its text); a bad argument exits with 2 as
+        // documented, not with CLI11's own codes.
+        return app.exit(e) == 0 ? 0 : 2;
     } catch (const m3::ConfigError& e) {
         std::cerr << "m3ctl: configuration refused: " << e.what() << '\n';
         return 3;

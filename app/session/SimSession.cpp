@@ -427,6 +427,7 @@ RunSummary SimSession::summarise(double wallS) {
     RunSummary r;
     r.scenario = toString(options_.scenario);
     r.outerLoop = options_.outerLoop;
+    r.rampS = options_.rampS;
     r.finalState = toString(controller_->supervisor().state());
     r.alarms = alarms_;
     const double n = static_cast<double>(std::max<std::int64_t>(1, samples_));

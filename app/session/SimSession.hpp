@@ -69,6 +69,7 @@ struct RunSeries {
 struct RunSummary {
     std::string scenario;
     bool outerLoop = false;
+    double rampS = 0.0;      ///< the smooth start and stop the run used
     bool completed = false;  ///< the path's end was reached
     std::string finalState;
     std::vector<std::string> alarms;  ///< every alarm's text, in order

@@ -115,6 +115,16 @@ TEST(M3ctl, SimulateWritesSummaryRecordAndPlots) {
     }
 }
 
+TEST(M3ctl, SimulateTakesTheRampAndRefusesANegativeOne) {
+    const std::string dir = ::testing::TempDir() + "ramp_" + std::to_string(getpid());
+    const CliRun run = m3ctl("simulate --scenario hold --hold-duration 2 --ramp 3.5 --out " + dir);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.json()["ramp_s"].get<double>(), 3.5);
+    const CliRun bad = m3ctl("simulate --scenario hold --ramp -1 --out " + dir);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--ramp"), std::string::npos) << bad.err;
+}
+
 TEST(M3ctl, SimulateRefusesHardwareItCannotDrive) {
     const std::string path = ::testing::TempDir() + "hw_" + std::to_string(getpid()) + ".yaml";
     const std::string command = "sed 's/implementation: simulator/implementation: hardware/' " +
