@@ -17,6 +17,9 @@ constexpr double kLegRateMargin = 0.9;
 // Peak speed and acceleration of the positioning move to the home pose after homing.
 constexpr double kPositioningSpeedMPerS = 0.02;
 constexpr double kPositioningAccelMPerS2 = 0.02;
+// How much of the gap between the card's reported pending count and the scheduled one each
+// winch order takes up.
+constexpr double kPendingCorrection = 0.1;
 
 std::array<devices::PulseQuantiser, kCableCount> makeQuantisers(const devices::CableUnits& units) {
     return {devices::PulseQuantiser(units), devices::PulseQuantiser(units),
@@ -77,7 +80,17 @@ devices::Result Controller::activateDevices() {
 }
 
 void Controller::stopWinches() {
+    // The card discards what it still holds: those pulses are owed to the plan and go out
+    // again when the winches may move (commandOwedPulses), so no length is lost by a hold.
+    devices::CableDrivesFeedback before;
+    const bool known = drives_.read(before).ok();
     drives_.stop();
+    if (known) {
+        for (int i = 0; i < kCableCount; ++i) {
+            owedPulses_[i] += before.pendingPulses[i];
+            issuedPulses_[i] -= before.pendingPulses[i];
+        }
+    }
     partRatePulsesPerS_.fill(0.0);  // nothing pending any more
 }
 
@@ -118,6 +131,7 @@ CommandResult Controller::command(OperatorCommand command) {
             commandedCoarse_ = 0;
             partsSent_ = 0;
             issuedPulses_.fill(0);
+            owedPulses_.fill(0);
             arrivedIndex_ = -1;
             break;
         }
@@ -131,6 +145,7 @@ CommandResult Controller::command(OperatorCommand command) {
             break;
         case OperatorCommand::Abort:
             stopWinches();
+            owedPulses_.fill(0);  // the path is given up
             if (worker_) worker_->stop();
             worker_.reset();
             sync_.reset();
@@ -175,6 +190,7 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     deviationSeeded_ = false;
     commandedCoarse_ = 0;
     partsSent_ = 0;
+    owedPulses_.fill(0);
     arrivedIndex_ = -1;
     for (auto& q : quantisers_) q.reset();
     worker_->start();
@@ -280,24 +296,65 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     // While the feed moves, a part (the whole step at cruise) is ordered winchOrderLeadS before
     // the feed reaches its start, so that the card has it before the previous part runs out and
     // the pulse train never pauses (a pause is a velocity dip that shakes the cabin). Held at a
-    // synchronised point, the feed must have left it. Never beyond what is planned.
+    // synchronised point, the feed must have left it. Never beyond what is planned, never a
+    // step ahead of winches not yet seen at its start, and a bounded number of orders a cycle.
     const bool moving = snapshot_.sync.status == SyncStatus::Moving;
     const double leadS = std::max(options_.winchOrderLeadS, 2.5 * cyclePeriodS);
     const double dueMotionS = plan_->motionTimeAt(progress) + (moving ? leadS : 0.0);
-    while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount()) {
+    int sent = 0;
+    while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount() &&
+           sent < kMaxWinchOrdersPerCycle) {
         const int step = commandedCoarse_;
         const int parts = winchPartsOfStep(step);
         const double start = partStartProgress(step, partsSent_, parts);
         const bool left = progress > start + 1e-9;
-        if (!left && !(moving && dueMotionS > plan_->motionTimeAt(start))) return;
+        const bool early = moving && dueMotionS > plan_->motionTimeAt(start) &&
+                           (partsSent_ > 0 || arrivedIndex_ >= step);
+        if (!left && !early) break;
         if (!commandWinchPart(step, partsSent_, parts, nowS)) return;
+        ++sent;
         if (++partsSent_ == parts) {
             partsSent_ = 0;
             commandedCoarse_ = step + 1;
         }
     }
+    if (sent == 0 && moving) commandOwedPulses(progress, nowS);
 }
 
+void Controller::commandOwedPulses(double progress, double nowS) {
+    bool owed = false;
+    for (const std::int64_t p : owedPulses_) owed = owed || p != 0;
+    if (!owed) return;
+    // Owed since a stop: what the stopped parts still had to wind, due by the end of the last
+    // part ordered, which is where the next part to order begins.
+    const int step = std::min(commandedCoarse_, plan_->stepCount() - 1);
+    const double partEnd = commandedCoarse_ >= plan_->stepCount()
+                               ? plan_->lastFineIndex()
+                               : partStartProgress(step, partsSent_, winchPartsOfStep(step));
+    const double untilEndS =
+        std::max(0.1, plan_->motionTimeAt(partEnd) - plan_->motionTimeAt(progress));
+    devices::PulseCommand order;
+    for (int i = 0; i < kCableCount; ++i) {
+        order.channels[i].pulses = static_cast<std::int32_t>(owedPulses_[i]);
+        order.channels[i].frequencyHz =
+            owedPulses_[i] == 0
+                ? 0.0
+                : std::max(1.0, std::abs(static_cast<double>(owedPulses_[i])) / untilEndS);
+    }
+    SafetyText reason;
+    if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
+        refuse(reason);
+        return;
+    }
+    if (!drives_.command(order).ok()) return;
+    for (int i = 0; i < kCableCount; ++i) {
+        issuedPulses_[i] += owedPulses_[i];
+        partRatePulsesPerS_[i] = static_cast<double>(owedPulses_[i]) / untilEndS;
+    }
+    owedPulses_.fill(0);
+    snapshot_.winchOrder = order;
+    snapshot_.winchesCommanded = true;
+}
 bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     const CoarsePlan* from = planAt(step);
     const CoarsePlan* to = planAt(step + 1);
@@ -347,7 +404,14 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
         // speed jump by a pulse per part in patterns whose frequencies sweep through the
         // cabin's modes in a ramp. The card carries its phase while pulses are pending.
         const double idealPulses = cableUnits_.pulsesFromMetres(deltaM);
-        const double heldPulses = partRatePulsesPerS_[i] * leadS + idealPulses;
+        // What the card still holds of the previous part: as scheduled, nudged towards the
+        // count it reports so that no error persists (the count alone is a whole number,
+        // whose jitter at a few pulses a part would shake the cabin).
+        const double scheduled = partRatePulsesPerS_[i] * leadS;
+        const double held =
+            scheduled + kPendingCorrection *
+                            (static_cast<double>(drivesFeedback_.pendingPulses[i]) - scheduled);
+        const double heldPulses = held + idealPulses;
         rates[i] = idealPulses / partS;
         order.channels[i].frequencyHz =
             pulses[i] == 0 ? 0.0 : std::max(1.0, std::abs(heldPulses) / (leadS + partS));
@@ -389,7 +453,7 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
 // leaves the modes their damping; the deviation (model and calibration errors, wind) changes
 // slowly, so the low-pass costs little accuracy. The vibration it leaves is micrometres.
 Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
-    const Vec6 planned = plan_ && sync_ ? plannedCabinAt(winchProgressCoarse()) : Vec6::Zero();
+    const Vec6 planned = interpolatedCabinTarget();
     if (!plan_ || planned == Vec6::Zero()) return estimate;
     const Transform plan = poseToTransform(planned);
     Vec6 measured;
@@ -486,38 +550,6 @@ Vec6 Controller::plannedCabinAt(double coarseProgress) const {
 Vec6 Controller::interpolatedCabinTarget() const {
     if (!plan_ || !sync_) return Vec6::Zero();
     return plannedCabinAt(snapshot_.sync.fineProgress / plan_->finePerStep());
-}
-
-bool Controller::winchFractionOfStep(int step, double& fraction) const {
-    if (step < 0 || step >= plan_->stepCount() || commandedCoarse_ < step) return false;
-    const CoarsePlan* a = planAt(step);
-    const CoarsePlan* b = planAt(step + 1);
-    if (a == nullptr || b == nullptr) return false;
-    // The pulse totals at N_step are complete once every part of the step before was ordered.
-    const auto& base = targetPulses_[static_cast<std::size_t>(step) % targetPulses_.size()];
-    double along = 0.0;
-    double span = 0.0;
-    for (int i = 0; i < kCableCount; ++i) {
-        const double d =
-            cableUnits_.pulsesFromMetres(b->unstretchedLengthsM[i] - a->unstretchedLengthsM[i]);
-        along += (d >= 0.0 ? 1.0 : -1.0) *
-                 static_cast<double>(drivesFeedback_.encoderCounts[i] - base[i]);
-        span += std::abs(d);
-    }
-    if (!(span >= 1.0)) return false;  // the cables do not move in this step (a hold)
-    fraction = along / span;
-    return std::isfinite(fraction);
-}
-
-double Controller::winchProgressCoarse() const {
-    const double feedProgress = snapshot_.sync.fineProgress / plan_->finePerStep();
-    const int k = snapshot_.sync.coarseIndex;
-    double fraction = 0.0;
-    if (!winchFractionOfStep(k, fraction)) return feedProgress;
-    double before = 0.0;
-    if (fraction < 0.0 && winchFractionOfStep(k - 1, before))
-        return (k - 1) + std::clamp(before, 0.0, 1.0);  // still finishing the step before
-    return k + std::clamp(fraction, 0.0, 1.0);
 }
 
 void Controller::streamLegs(const Vec6& requestedM, double nowS) {

@@ -134,6 +134,8 @@ class Controller {
     void updateArrival();
     /// Winch orders the feed's progress has made due (see commandWinchPart).
     void commandDueWinchOrders(double nowS, double cyclePeriodS);
+    /// The pulses a stop discarded, ordered again to be wound by the end of the last part.
+    void commandOwedPulses(double progress, double nowS);
     /// One order of step `step` (N_step -> N_step+1) cut in `parts` parts of equal motion time:
     /// the part's pulses at the frequency that spreads them over the part's duration under the
     /// feed's time law. False (nothing sent, nothing counted) when refused.
@@ -145,11 +147,10 @@ class Controller {
     /// Fine progress at which part `part` of `parts` of step `step` begins.
     double partStartProgress(int step, int part, int parts) const;
     static constexpr int kMaxPartsPerStep = 1000;
+    static constexpr int kMaxWinchOrdersPerCycle = 4;
     bool computePlatformPose(const FeedTarget& feed, Vec6& poseLocal);
-    /// The cabin pose the compensation uses: the planned pose where the winches are (so that
-    /// their servo lag, which changes in the ramps and at waits, is fed forward rather than
-    /// filtered) plus the measured deviation from it, low-passed (second order, critically
-    /// damped).
+    /// The cabin pose the compensation uses: the planned pose plus the measured deviation
+    /// from it, low-passed (second order, critically damped).
     Transform compensatedCabin(const Transform& estimate, double dtS);
     void streamLegs(const Vec6& lengthsM, double nowS);
     void holdLegs(double nowS);
@@ -158,11 +159,6 @@ class Controller {
     Vec6 interpolatedCabinTarget() const;
     /// The planned cabin pose at fractional coarse progress (linear between plans).
     Vec6 plannedCabinAt(double coarseProgress) const;
-    /// How far along the plan the winches are (coarse index + fraction), from their encoders:
-    /// the pulse-weighted share of step k's length changes already wound. The feed's progress
-    /// when that is unknown (a hold, a plan not at hand).
-    double winchProgressCoarse() const;
-    bool winchFractionOfStep(int step, double& fraction) const;
     void refuse(const SafetyText& reason);
 
     Config config_;
@@ -191,6 +187,7 @@ class Controller {
     int commandedCoarse_ = 0;  ///< the last point every part of whose step was ordered
     int partsSent_ = 0;        ///< parts of step commandedCoarse_ ordered so far
     std::array<std::int64_t, kCableCount> issuedPulses_{};  ///< ordered since homing
+    std::array<std::int64_t, kCableCount> owedPulses_{};    ///< discarded by a stop
     std::array<double, kCableCount> outerCorrectionM_{};    ///< applied so far, per cable
     std::array<double, kCableCount> stepCorrectionM_{};     ///< of the step being ordered
     /// Signed pulse rate each channel's last order was scheduled at (0 after a stop).

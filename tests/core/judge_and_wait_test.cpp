@@ -317,17 +317,24 @@ TEST_F(JudgeAndWaitTest, TheFeedStartsAndStopsOnTheSmoothTimeLaw) {
 }
 
 TEST_F(JudgeAndWaitTest, AWaitInsideTheRampHoldsItsClock) {
-    // N_1 is not planned in time: the feed waits there, in the middle of a 4 s start ramp
-    // (which spans the first two steps), and goes on afterwards from the same point of the time
-    // law, continuously.
+    // N_1 is not planned in time: the feed stops there, in the middle of a 4 s start ramp
+    // (which spans the first two steps), and on release goes on from the same point of the
+    // time law: the path is continuous, and the speed resumes at the law's speed there (a
+    // wait is a stop and a restart of that size, as in the paper).
     ViaPointConfig via;
     via.rampS = 4.0;
     const ViaPointPlan plan = shortLine(via);
-    ASSERT_GT(plan.timeLaw().rateAt(plan.motionTimeAt(plan.fineIndexOfCoarse(1))), 0.4);
+    const double atN1S = plan.motionTimeAt(plan.fineIndexOfCoarse(1));
+    const double rateAtN1 = plan.timeLaw().rateAt(atN1S);
+    ASSERT_GT(rateAtN1, 0.4);
+    ASSERT_LT(rateAtN1, 0.9);
     JudgeAndWait judge(plan);
     SyncOutput out;
     FeedTarget previous = plan.desiredFeedAt(0.0);
     double maxStepM = 0.0;
+    double speedAfterRelease = -1.0;
+    double previousProgress = 0.0;
+    bool released = false;
     for (int n = 0; n < 330 * 6; ++n) {
         const int planned = n < 330 * 4 ? 1 : plan.stepCount();
         judge.update({kTrackerPeriodS, planned, plan.stepCount()}, out);
@@ -337,14 +344,21 @@ TEST_F(JudgeAndWaitTest, AWaitInsideTheRampHoldsItsClock) {
             ASSERT_EQ(out.status, SyncStatus::Waiting);
             EXPECT_EQ(out.fineIndex, plan.fineIndexOfCoarse(1));
             EXPECT_EQ(out.feedRate, 0.0);
-            // Motion time at N_1 on the time law, whatever the wait.
-            EXPECT_NEAR(out.motionS, plan.motionTimeAt(plan.fineIndexOfCoarse(1)), 1e-12);
+            EXPECT_NEAR(out.motionS, atN1S, 1e-12);  // the clock held, whatever the wait
         }
+        if (released && speedAfterRelease < 0.0 && out.fineProgress > previousProgress)
+            speedAfterRelease =
+                (out.fineProgress - previousProgress) * fineSpacingM(plan) / kTrackerPeriodS;
+        if (out.waitEnded) released = true;
+        previousProgress = out.fineProgress;
     }
     EXPECT_EQ(out.waitCount, 1);
     EXPECT_NEAR(out.elapsedS, out.motionS + out.totalWaitS, 1e-9);
-    // No jump: within what the nominal speed covers in one cycle.
-    EXPECT_LE(maxStepM, plan.via().speedMPerS * kTrackerPeriodS + 1e-12);
+    // The first cycle after the release runs at the law's speed at N_1 (to its acceleration).
+    const double v = plan.via().speedMPerS;
+    EXPECT_NEAR(speedAfterRelease, v * rateAtN1, 1.5 * v / via.rampS * kTrackerPeriodS);
+    // The desired feed never jumps: no cycle moves it further than the nominal speed would.
+    EXPECT_LE(maxStepM, v * kTrackerPeriodS * (1.0 + 1e-9));
 }
 
 TEST_F(JudgeAndWaitTest, UpdateDoesNotAllocate) {

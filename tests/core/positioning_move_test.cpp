@@ -52,6 +52,19 @@ TEST(PositioningMove, ShortMovesAreBoundByAcceleration) {
     PositioningMove move;
     move.plan(from, to, 0.02, 0.02, 0.0);
     EXPECT_NEAR(move.durationS(), std::sqrt(10.0 / std::sqrt(3.0) * 0.001 / 0.02), 1e-12);
+    // Its peak acceleration is the limit, its peak speed below the limit.
+    const double dt = 1e-4;
+    double peakSpeed = 0.0;
+    double peakAccel = 0.0;
+    for (double t = 0.0; t <= move.durationS(); t += dt) {
+        peakSpeed = std::max(
+            peakSpeed, std::abs(move.sample(t + dt)[3] - move.sample(t - dt)[3]) / (2.0 * dt));
+        peakAccel = std::max(peakAccel, std::abs(move.sample(t + dt)[3] - 2.0 * move.sample(t)[3] +
+                                                 move.sample(t - dt)[3]) /
+                                            (dt * dt));
+    }
+    EXPECT_NEAR(peakAccel, 0.02, 2e-5);
+    EXPECT_LT(peakSpeed, 0.02);
     move.clear();
     EXPECT_FALSE(move.active());
 }

@@ -23,11 +23,18 @@ struct OrderSeen {
 struct LineRun {
     std::vector<OrderSeen> orders;
     double endS = 0.0;        ///< tracking time when the path finished
-    int dryCyclesMoving = 0;  ///< cycles in [1.5 s, end - 1.5 s] with a moving channel dry
+    int dryCyclesMoving = 0;  ///< cycles in [0.25 s, end - 0.5 s] with a moving channel dry
     int checkedCycles = 0;
+    bool finished = false;
+    /// Largest change of the compensation's cabin pose's per-cycle step at cruise (50 to
+    /// 150 s), in the cycle that crosses a synchronised point and elsewhere.
+    double cabinStepAtSyncM = 0.0;
+    double cabinStepElsewhereM = 0.0;
+    std::array<std::int64_t, kCableCount> finalEncoderCounts{};
 };
 
-LineRun runLine(double rampS) {
+/// An operator hold at `holdAtS` of tracking time, resumed `holdForS` later (none: holdAtS < 0).
+LineRun runLine(double rampS, double holdAtS = -1.0, double holdForS = 0.5) {
     const Config config = loadConfig(test::defaultConfigPath());
     app::ScenarioOptions options;
     options.scenario = app::Scenario::PaperLine;
@@ -45,6 +52,10 @@ LineRun runLine(double rampS) {
     }
     Controller& controller = session.controller();
     double trackingStartS = -1.0;
+    double heldAtS = -1.0;
+    Vec3 previousCabin = Vec3::Zero();
+    Vec3 previousCabinStep = Vec3::Zero();
+    int previousCoarse = -1;
     std::vector<std::pair<double, bool>> dry;  // (tracking time, some moving channel dry)
     for (int n = 0; n < 400 * 330 && !controller.snapshot().pathFinished; ++n) {
         session.advanceWorldOnePeriod();
@@ -54,9 +65,28 @@ LineRun runLine(double rampS) {
         const bool wasMoving = controller.snapshot().sync.status == SyncStatus::Moving;
         controller.cycle();
         const ControllerSnapshot& s = controller.snapshot();
+        if (heldAtS >= 0.0 && s.state == SupervisorState::Holding &&
+            s.timeS >= heldAtS + holdForS) {
+            if (!controller.command(OperatorCommand::Resume).accepted) ADD_FAILURE() << "resume";
+            heldAtS = -2.0;  // once
+        }
         if (s.state != SupervisorState::Tracking) continue;
         if (trackingStartS < 0.0) trackingStartS = s.timeS;
         const double t = s.timeS - trackingStartS;
+        if (t > 50.0 && t < 150.0) {
+            const Vec3 cabinStep = s.cabinEstimate.translation() - previousCabin;
+            const double stepM = (cabinStep - previousCabinStep).norm();  // the change of speed
+            const bool atSync = s.sync.coarseIndex != previousCoarse;
+            double& worst = atSync ? run.cabinStepAtSyncM : run.cabinStepElsewhereM;
+            worst = std::max(worst, stepM);
+        }
+        previousCabinStep = s.cabinEstimate.translation() - previousCabin;
+        previousCabin = s.cabinEstimate.translation();
+        previousCoarse = s.sync.coarseIndex;
+        if (holdAtS >= 0.0 && heldAtS == -1.0 && t >= holdAtS) {
+            if (!controller.command(OperatorCommand::Hold).accepted) ADD_FAILURE() << "hold";
+            heldAtS = s.timeS;
+        }
         if (s.winchesCommanded) {
             OrderSeen seen;
             seen.trackingS = t;
@@ -77,8 +107,14 @@ LineRun runLine(double rampS) {
             t, wasMoving && feedback.pendingPulses[static_cast<std::size_t>(channel)] == 0);
         run.endS = t;
     }
+    run.finished = controller.snapshot().pathFinished;
+    devices::CableDrivesFeedback last;
+    session.world().cableDrives().read(last);
+    run.finalEncoderCounts = last.encoderCounts;
     for (const auto& [t, isDry] : dry) {
-        if (t < 1.5 || t > run.endS - 1.5) continue;
+        // At the very ends of the ramps less than a pulse falls in an order's lead: there the
+        // card idles between single pulses by nature.
+        if (t < 0.25 || t > run.endS - 0.5) continue;
         ++run.checkedCycles;
         if (isDry) ++run.dryCyclesMoving;
     }
@@ -99,20 +135,24 @@ TEST(SmoothStart, WinchOrdersFollowTheFeedsSCurveAndArePapersAtCruise) {
     ASSERT_GT(cruiseHz, 100.0);
     // The first order starts the winches at a crawl, not at full speed.
     EXPECT_LT(run.orders.front().topFrequencyHz, 0.05 * cruiseHz);
-    // Through the 2 s ramp (the first step), orders every 20 ms, each a small step of speed.
-    int inRamp = 0;
-    double largestJump = 0.0;
-    for (std::size_t k = 1; k < run.orders.size() && run.orders[k].trackingS < 2.0; ++k) {
-        ++inRamp;
-        for (int i = 0; i < kCableCount; ++i) {
-            const double a = run.orders[k - 1].frequencyHz[static_cast<std::size_t>(i)];
-            const double b = run.orders[k].frequencyHz[static_cast<std::size_t>(i)];
-            if (a > 0.0 && b > 0.0) largestJump = std::max(largestJump, std::abs(b - a));
+    // Through the 2 s ramps (the first and the last step), orders every 20 ms, each a small
+    // step of speed: the S-curve's speed changes at most 1.5 v / ramp per second, 3 % of v per
+    // 20 ms part.
+    for (const auto& [from, to] : {std::pair{0.0, 2.0}, std::pair{run.endS - 2.0, run.endS}}) {
+        int inRamp = 0;
+        double largestJump = 0.0;
+        for (std::size_t k = 1; k < run.orders.size(); ++k) {
+            if (run.orders[k].trackingS < from || run.orders[k - 1].trackingS > to) continue;
+            ++inRamp;
+            for (int i = 0; i < kCableCount; ++i) {
+                const double a = run.orders[k - 1].frequencyHz[static_cast<std::size_t>(i)];
+                const double b = run.orders[k].frequencyHz[static_cast<std::size_t>(i)];
+                if (a > 0.0 && b > 0.0) largestJump = std::max(largestJump, std::abs(b - a));
+            }
         }
+        EXPECT_GE(inRamp, 90) << "ramp from " << from;
+        EXPECT_LT(largestJump, 0.05 * cruiseHz) << "ramp from " << from;
     }
-    EXPECT_GE(inRamp, 90);
-    // The S-curve's speed changes at most 1.5 v / ramp per second: 3 % of v per 20 ms part.
-    EXPECT_LT(largestJump, 0.05 * cruiseHz);
     // At cruise the paper's one order per coarse step (5 mm at 5 mm/s: 1 s).
     int atCruise = 0;
     for (const OrderSeen& o : run.orders)
@@ -120,6 +160,11 @@ TEST(SmoothStart, WinchOrdersFollowTheFeedsSCurveAndArePapersAtCruise) {
     EXPECT_NEAR(atCruise, 100, 1);
     // And it stops the same way: the last orders are slow again.
     EXPECT_LT(run.orders.back().topFrequencyHz, 0.05 * cruiseHz);
+    // The cabin pose the compensation works from changes its per-cycle step by less than
+    // 0.1 um, at the synchronised points (where one step's plan hands over to the next) and
+    // between them: nothing quantised (encoder counts) or discontinuous reaches the legs.
+    EXPECT_LT(run.cabinStepAtSyncM, 1e-7);
+    EXPECT_LT(run.cabinStepElsewhereM, 1e-7);
     // The line's 300 s plus the 2 s the two ramps cost.
     EXPECT_NEAR(run.endS, 302.0, 0.1);
     // Every order reached the card before the previous one ran out.
@@ -133,6 +178,25 @@ TEST(SmoothStart, ThePapersAbruptStartWhenAskedFor) {
     const double cruiseHz = cruiseFrequency(run);
     EXPECT_NEAR(run.orders.front().topFrequencyHz, cruiseHz, 0.02 * cruiseHz);
     EXPECT_NEAR(run.endS, 300.0, 0.1);
+}
+
+TEST(SmoothStart, AnOperatorHoldMidStepLosesNoCable) {
+    // A hold stops the winches where they are and the card discards what it held; those pulses
+    // are owed to the plan and go out again on resume. At cruise in the middle of a step, and
+    // inside the start ramp, the run still ends with every winch where the undisturbed run
+    // ends (within the pulses the card emits between the last read and the stop).
+    const LineRun reference = runLine(2.0);
+    ASSERT_TRUE(reference.finished);
+    for (double holdAtS : {100.05, 100.5, 1.3}) {
+        const LineRun held = runLine(2.0, holdAtS);
+        ASSERT_TRUE(held.finished) << "hold at " << holdAtS;
+        for (int i = 0; i < kCableCount; ++i)
+            EXPECT_NEAR(
+                static_cast<double>(held.finalEncoderCounts[static_cast<std::size_t>(i)]),
+                static_cast<double>(reference.finalEncoderCounts[static_cast<std::size_t>(i)]), 2.0)
+                << "hold at " << holdAtS << ", winch " << i + 1;
+        EXPECT_NEAR(held.endS, reference.endS + 0.5, 0.1) << holdAtS;  // the hold's time
+    }
 }
 
 }  // namespace
