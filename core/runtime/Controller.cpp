@@ -334,12 +334,14 @@ void Controller::commandOwedPulses(double progress, double nowS) {
     const double untilEndS =
         std::max(0.1, plan_->motionTimeAt(partEnd) - plan_->motionTimeAt(progress));
     devices::PulseCommand order;
+    std::array<double, kCableCount> rates{};
     for (int i = 0; i < kCableCount; ++i) {
+        // The new frequency applies to what the card holds already (a part ordered since).
+        const double held = static_cast<double>(drivesFeedback_.pendingPulses[i] + owedPulses_[i]);
+        rates[i] = held / untilEndS;
         order.channels[i].pulses = static_cast<std::int32_t>(owedPulses_[i]);
         order.channels[i].frequencyHz =
-            owedPulses_[i] == 0
-                ? 0.0
-                : std::max(1.0, std::abs(static_cast<double>(owedPulses_[i])) / untilEndS);
+            owedPulses_[i] == 0 ? 0.0 : std::max(1.0, std::abs(rates[i]));
     }
     SafetyText reason;
     if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
@@ -349,12 +351,13 @@ void Controller::commandOwedPulses(double progress, double nowS) {
     if (!drives_.command(order).ok()) return;
     for (int i = 0; i < kCableCount; ++i) {
         issuedPulses_[i] += owedPulses_[i];
-        partRatePulsesPerS_[i] = static_cast<double>(owedPulses_[i]) / untilEndS;
+        if (owedPulses_[i] != 0) partRatePulsesPerS_[i] = rates[i];
     }
     owedPulses_.fill(0);
     snapshot_.winchOrder = order;
     snapshot_.winchesCommanded = true;
 }
+
 bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     const CoarsePlan* from = planAt(step);
     const CoarsePlan* to = planAt(step + 1);
