@@ -605,7 +605,13 @@ void Controller::cycle() {
     snapshot_.legsCommanded = false;
     snapshot_.winchesCommanded = false;
     readDevices(now);
+    const auto plansStart = std::chrono::steady_clock::now();
     takePlans();
+    // On a simulated clock poll() waits for planning that is due in simulated time but still
+    // running in wall time (what keeps headless runs deterministic); a real clock never waits.
+    // That wait is the simulation's, not the loop's.
+    const auto simulationWait = clock_.simulated() ? std::chrono::steady_clock::now() - plansStart
+                                                   : std::chrono::steady_clock::duration::zero();
     updateArrival();
 
     // Homing completes when the legs report it (the winches home at once).
@@ -721,9 +727,9 @@ void Controller::cycle() {
     snapshot_.latestAlarmSequence = verdict.latestAlarmSequence;
     lastCycleS_ = now;
     firstCycle_ = false;
-    snapshot_.loopUs =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wallStart)
-            .count();
+    snapshot_.loopUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -
+                                                                 wallStart - simulationWait)
+                           .count();
 }
 
 }  // namespace m3

@@ -81,7 +81,9 @@ struct ControllerSnapshot {
     int plannedThroughIndex = -1;
     int arrivedIndex = -1;
     int commandedCoarseIndex = 0;
-    double loopUs = 0.0;     ///< wall time of this cycle's computation
+    /// Wall time of this cycle's computation (on a simulated clock, less the deliberate wait
+    /// for planning that is due in simulated time: see cycle()).
+    double loopUs = 0.0;
     SafetyText lastRefusal;  ///< the newest refusal (command, gate), for the console
     std::uint64_t latestAlarmSequence = 0;
     bool pathFinished = false;

@@ -1,5 +1,8 @@
 #include "core/runtime/MacroPlanWorker.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -209,6 +212,12 @@ CoarsePlan MacroPlanWorker::planPoint(int index, double startS, double delayS) {
 }
 
 void MacroPlanWorker::run() {
+    // Planning is background work: as a batch thread it does not preempt the control loop
+    // when the loop wakes it (on two cores a wake-up used to cost the loop half a
+    // millisecond once per coarse step). Unprivileged; if refused, the default policy stays.
+    sched_param batch{};
+    batch.sched_priority = 0;
+    pthread_setschedparam(pthread_self(), SCHED_BATCH, &batch);
     double previousReadyS = startTimeS_;
     const int count = plan_.coarseCount();
     for (int i = 0; i < count; ++i) {
