@@ -25,6 +25,8 @@ const Vec3 kPaperLineInitialOffsetM(10.81e-3, 1.753e-3, -0.22e-3);
 constexpr double kPaperWindMPerS = 1.2;  // the paper's arc experiment
 constexpr double kSeriesPeriodS = 0.1;
 constexpr double kInitialPhaseS = 20.0;
+// Real-time pacing: the last part of each wait before a cycle is spent spinning.
+constexpr std::chrono::microseconds kRealTimeSpin{300};
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
@@ -137,11 +139,14 @@ void SimSession::cycleOnce() {
     advanceWorldOnePeriod();
     if (timingLoop_) {
         // Real time: each cycle starts when the wall clock reaches its simulated time (an
-        // absolute schedule, so that late cycles do not push the later ones).
-        std::this_thread::sleep_until(
-            realTimeEpoch_ +
-            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                std::chrono::duration<double>(clock_.nowS() - realTimeEpochSimS_)));
+        // absolute schedule, so that late cycles do not push the later ones). Sleep to just
+        // before it, then spin: a thread woken from sleep starts late and on cold caches.
+        const auto due =
+            realTimeEpoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(clock_.nowS() - realTimeEpochSimS_));
+        std::this_thread::sleep_until(due - kRealTimeSpin);
+        while (std::chrono::steady_clock::now() < due) {
+        }
     }
     const auto wallStart = std::chrono::steady_clock::now();
     controller_->cycle();
