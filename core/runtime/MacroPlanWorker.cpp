@@ -213,8 +213,8 @@ CoarsePlan MacroPlanWorker::planPoint(int index, double startS, double delayS) {
 
 void MacroPlanWorker::run() {
     // Planning is background work: as a batch thread it does not preempt the control loop
-    // when the loop wakes it (on two cores a wake-up used to cost the loop half a
-    // millisecond once per coarse step). Unprivileged; if refused, the default policy stays.
+    // when the loop wakes it (in real-time mode on two cores: jitter p99 about halved).
+    // Unprivileged; if refused, the default policy stays.
     sched_param batch{};
     batch.sched_priority = 0;
     pthread_setschedparam(pthread_self(), SCHED_BATCH, &batch);
