@@ -213,7 +213,7 @@ CoarsePlan MacroPlanWorker::planPoint(int index, double startS, double delayS) {
 
 void MacroPlanWorker::run() {
     // Planning is background work: as a batch thread it does not preempt the control loop
-    // when the loop wakes it (in real-time mode on two cores: jitter p99 about halved).
+    // when the loop wakes it (one real-time run on two cores: jitter p99 0.39 ms, 1.30 without).
     // Unprivileged; if refused, the default policy stays.
     sched_param batch{};
     batch.sched_priority = 0;
