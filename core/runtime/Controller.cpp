@@ -274,9 +274,9 @@ void Controller::updateArrival() {
 }
 
 int Controller::winchPartsOfStep(int step) const {
-    if (plan_->stepAtCruise(step)) return 1;
-    const double stepS = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
-                         plan_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+    if (sync_->stepAtCruise(step)) return 1;
+    const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
+                         sync_->motionTimeAt(plan_->fineIndexOfCoarse(step));
     const double period = std::max(1e-3, options_.winchOrderPeriodInRampsS);
     return std::clamp(static_cast<int>(std::ceil(stepS / period - 1e-9)), 1, kMaxPartsPerStep);
 }
@@ -286,9 +286,9 @@ double Controller::partStartProgress(int step, int part, int parts) const {
     if (part <= 0) return first;
     if (part >= parts) return plan_->fineIndexOfCoarse(step + 1);
     // Parts of equal motion time: the winches' speed changes by the same small amount at each.
-    const double t0 = plan_->motionTimeAt(first);
-    const double t1 = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1));
-    return plan_->progressAtMotionTime(t0 + (t1 - t0) * part / parts);
+    const double t0 = sync_->motionTimeAt(first);
+    const double t1 = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1));
+    return sync_->progressAtMotionTime(t0 + (t1 - t0) * part / parts);
 }
 
 void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
@@ -300,7 +300,7 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     // step ahead of winches not yet seen at its start, and a bounded number of orders a cycle.
     const bool moving = snapshot_.sync.status == SyncStatus::Moving;
     const double leadS = std::max(options_.winchOrderLeadS, 2.5 * cyclePeriodS);
-    const double dueMotionS = plan_->motionTimeAt(progress) + (moving ? leadS : 0.0);
+    const double dueMotionS = sync_->motionTimeAt(progress) + (moving ? leadS : 0.0);
     int sent = 0;
     while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount() &&
            sent < kMaxWinchOrdersPerCycle) {
@@ -308,7 +308,7 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
         const int parts = winchPartsOfStep(step);
         const double start = partStartProgress(step, partsSent_, parts);
         const bool left = progress > start + 1e-9;
-        const bool early = moving && dueMotionS > plan_->motionTimeAt(start) &&
+        const bool early = moving && dueMotionS > sync_->motionTimeAt(start) &&
                            (partsSent_ > 0 || arrivedIndex_ >= step);
         if (!left && !early) break;
         if (!commandWinchPart(step, partsSent_, parts, nowS)) return;
@@ -332,7 +332,7 @@ void Controller::commandOwedPulses(double progress, double nowS) {
                                ? plan_->lastFineIndex()
                                : partStartProgress(step, partsSent_, winchPartsOfStep(step));
     const double untilEndS =
-        std::max(0.1, plan_->motionTimeAt(partEnd) - plan_->motionTimeAt(progress));
+        std::max(0.1, sync_->motionTimeAt(partEnd) - sync_->motionTimeAt(progress));
     devices::PulseCommand order;
     std::array<double, kCableCount> rates{};
     for (int i = 0; i < kCableCount; ++i) {
@@ -373,16 +373,16 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     // of the previous part, as scheduled, and this part over the time until this part's end:
     // the train keeps to the schedule through a ramp instead of drifting ahead of it.
     const double partS =
-        std::max(1e-3, plan_->motionTimeAt(fineTo) - plan_->motionTimeAt(fineFrom));
+        std::max(1e-3, sync_->motionTimeAt(fineTo) - sync_->motionTimeAt(fineFrom));
     const double leadS = std::max(
-        0.0, plan_->motionTimeAt(fineFrom) - plan_->motionTimeAt(snapshot_.sync.fineProgress));
+        0.0, sync_->motionTimeAt(fineFrom) - sync_->motionTimeAt(snapshot_.sync.fineProgress));
     if (part == 0) {
         // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
         // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
         stepCorrectionM_.fill(0.0);
         if (options_.outerLoop && deviationSeeded_) {
-            const double stepS = plan_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
-                                 plan_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+            const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
+                                 sync_->motionTimeAt(plan_->fineIndexOfCoarse(step));
             const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
             for (int i = 0; i < kCableCount; ++i) {
                 const double correction =

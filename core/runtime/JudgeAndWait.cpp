@@ -31,10 +31,33 @@ const char* toString(WaitCause cause) {
     return "?";
 }
 
-JudgeAndWait::JudgeAndWait(ViaPointPlan plan) : plan_(std::move(plan)) {}
+JudgeAndWait::JudgeAndWait(ViaPointPlan plan) : plan_(std::move(plan)) {
+    state_.law = plan_.timeLaw();
+}
 
 void JudgeAndWait::reset() {
     state_ = State{};
+    state_.law = plan_.timeLaw();
+}
+
+double JudgeAndWait::motionTimeAt(double fineProgress) const {
+    const double nominalS = plan_.nominalTimeAt(fineProgress) - state_.lawStartNominalS;
+    // Before the law's start (behind the feed): at the speed it left there, nominal.
+    if (nominalS < 0.0) return state_.lawStartMotionS + nominalS;
+    return state_.lawStartMotionS + state_.law.motionAt(nominalS);
+}
+
+double JudgeAndWait::progressAtMotionTime(double motionS) const {
+    const double sinceS = motionS - state_.lawStartMotionS;
+    const double nominalS = sinceS < 0.0 ? sinceS : state_.law.nominalAt(sinceS);
+    return plan_.progressAtNominalTime(state_.lawStartNominalS + nominalS);
+}
+
+bool JudgeAndWait::stepAtCruise(int step) const {
+    const int k = std::clamp(step, 0, plan_.stepCount() - 1);
+    return state_.law.atCruise(
+        motionTimeAt(plan_.fineIndexOfCoarse(k)) - state_.lawStartMotionS,
+        motionTimeAt(plan_.fineIndexOfCoarse(k + 1)) - state_.lawStartMotionS);
 }
 
 WaitCause JudgeAndWait::causeAt(int coarseIndex, int stepCount, const MacroProgress& macro) {
@@ -100,6 +123,13 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
                 beginOrContinueWait(k, state_.cause, remainingS);
                 endWait();
                 state_.finished = k == steps;
+                if (!state_.finished && k > 0) {
+                    // The feed stood still: it sets off again on a smooth start from here.
+                    state_.lawStartNominalS = plan_.nominalTimeAt(state_.fineIndex);
+                    state_.lawStartMotionS = state_.motionS;
+                    state_.law = FeedTimeLaw(plan_.nominalDurationS() - state_.lawStartNominalS,
+                                             plan_.timeLaw().rampS());
+                }
                 break;
             }
             if (k == steps) {
@@ -109,11 +139,11 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
         }
         if (!(remainingS > 0.0)) break;
         const int nextSync = std::min((state_.fineIndex / perStep + 1) * perStep, last);
-        const double syncMotionS = plan_.motionTimeAt(nextSync);
+        const double syncMotionS = motionTimeAt(nextSync);
         const double toNextSyncS = syncMotionS - state_.motionS;
         if (remainingS < toNextSyncS) {
             state_.motionS += remainingS;
-            const double progress = plan_.progressAtMotionTime(state_.motionS);
+            const double progress = progressAtMotionTime(state_.motionS);
             const double whole = std::floor(progress);
             state_.fineIndex = std::max(state_.fineIndex, static_cast<int>(whole));
             state_.fraction = std::max(0.0, progress - state_.fineIndex);
@@ -155,8 +185,9 @@ void JudgeAndWait::fill(SyncStatus status, SyncOutput& output) const {
     output.endedWaitS = state_.endedWaitS;
     output.elapsedS = state_.elapsedS;
     output.motionS = state_.motionS;
-    output.feedRate =
-        state_.finished || state_.waiting ? 0.0 : plan_.timeLaw().rateAt(state_.motionS);
+    output.feedRate = state_.finished || state_.waiting
+                          ? 0.0
+                          : state_.law.rateAt(state_.motionS - state_.lawStartMotionS);
 }
 
 }  // namespace m3

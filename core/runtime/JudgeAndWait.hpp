@@ -96,6 +96,14 @@ class JudgeAndWait {
 
     const ViaPointPlan& plan() const { return plan_; }
 
+    /// The feed's time law as it now stands: the plan's, and after a wait a new smooth start
+    /// from the synchronised point where the feed waited (a wait is an abrupt stop, the
+    /// restart need not be). Motion time at fine progress (from the law's start on), its
+    /// inverse, and whether step `step` runs at the nominal speed throughout.
+    double motionTimeAt(double fineProgress) const;
+    double progressAtMotionTime(double motionS) const;
+    bool stepAtCruise(int step) const;
+
   private:
     bool atSynchronisedPoint() const {
         return state_.fraction == 0.0 && state_.fineIndex % plan_.finePerStep() == 0;
@@ -120,6 +128,11 @@ class JudgeAndWait {
         double endedWaitS = 0.0;
         double elapsedS = 0.0;
         double motionS = 0.0;  ///< motion time at fineIndex + fraction
+        // The time law in force: `law` from nominal time lawStartNominalS and motion time
+        // lawStartMotionS on.
+        FeedTimeLaw law;
+        double lawStartNominalS = 0.0;
+        double lawStartMotionS = 0.0;
     };
 
     ViaPointPlan plan_;

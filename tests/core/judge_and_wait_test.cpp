@@ -316,47 +316,61 @@ TEST_F(JudgeAndWaitTest, TheFeedStartsAndStopsOnTheSmoothTimeLaw) {
     EXPECT_NEAR(out.motionS, plan.motionDurationS(), 1e-9);
 }
 
-TEST_F(JudgeAndWaitTest, AWaitInsideTheRampHoldsItsClock) {
+TEST_F(JudgeAndWaitTest, AfterAWaitTheFeedSetsOffOnASmoothStart) {
     // N_1 is not planned in time: the feed stops there, in the middle of a 4 s start ramp
-    // (which spans the first two steps), and on release goes on from the same point of the
-    // time law: the path is continuous, and the speed resumes at the law's speed there (a
-    // wait is a stop and a restart of that size, as in the paper).
+    // (which spans the first two steps; the stop is abrupt, as in the paper), its clock held
+    // through the wait. On release it sets off again from rest on a new S-curve instead of at
+    // the speed it had, and the path stays continuous.
     ViaPointConfig via;
     via.rampS = 4.0;
     const ViaPointPlan plan = shortLine(via);
     const double atN1S = plan.motionTimeAt(plan.fineIndexOfCoarse(1));
-    const double rateAtN1 = plan.timeLaw().rateAt(atN1S);
-    ASSERT_GT(rateAtN1, 0.4);
-    ASSERT_LT(rateAtN1, 0.9);
+    ASSERT_GT(plan.timeLaw().rateAt(atN1S), 0.4);  // the speed it stops from
     JudgeAndWait judge(plan);
     SyncOutput out;
+    const double v = plan.via().speedMPerS;
+    const double maxSpeedChange = 1.5 * v / via.rampS * kTrackerPeriodS;
     FeedTarget previous = plan.desiredFeedAt(0.0);
     double maxStepM = 0.0;
-    double speedAfterRelease = -1.0;
     double previousProgress = 0.0;
+    double previousSpeed = 0.0;
+    double largestChangeAfter = 0.0;
+    double firstSpeedAfter = -1.0;
     bool released = false;
-    for (int n = 0; n < 330 * 6; ++n) {
-        const int planned = n < 330 * 4 ? 1 : plan.stepCount();
-        judge.update({kTrackerPeriodS, planned, plan.stepCount()}, out);
+    int cycles = 0;
+    while (judge.update(
+               {kTrackerPeriodS, cycles < 330 * 4 ? 1 : plan.stepCount(), plan.stepCount()}, out) !=
+           SyncStatus::Finished) {
         maxStepM = std::max(maxStepM, (out.desiredFeed.positionM - previous.positionM).norm());
         previous = out.desiredFeed;
-        if (n == 330 * 4 - 1) {
+        const double speed =
+            (out.fineProgress - previousProgress) * fineSpacingM(plan) / kTrackerPeriodS;
+        if (cycles == 330 * 4 - 1) {
             ASSERT_EQ(out.status, SyncStatus::Waiting);
             EXPECT_EQ(out.fineIndex, plan.fineIndexOfCoarse(1));
             EXPECT_EQ(out.feedRate, 0.0);
             EXPECT_NEAR(out.motionS, atN1S, 1e-12);  // the clock held, whatever the wait
         }
-        if (released && speedAfterRelease < 0.0 && out.fineProgress > previousProgress)
-            speedAfterRelease =
-                (out.fineProgress - previousProgress) * fineSpacingM(plan) / kTrackerPeriodS;
+        if (released) {
+            if (firstSpeedAfter < 0.0 && speed > 0.0) firstSpeedAfter = speed;
+            if (firstSpeedAfter >= 0.0)
+                largestChangeAfter = std::max(largestChangeAfter, std::abs(speed - previousSpeed));
+        }
         if (out.waitEnded) released = true;
         previousProgress = out.fineProgress;
+        previousSpeed = speed;
+        ASSERT_LT(++cycles, 100'000);
     }
     EXPECT_EQ(out.waitCount, 1);
     EXPECT_NEAR(out.elapsedS, out.motionS + out.totalWaitS, 1e-9);
-    // The first cycle after the release runs at the law's speed at N_1 (to its acceleration).
-    const double v = plan.via().speedMPerS;
-    EXPECT_NEAR(speedAfterRelease, v * rateAtN1, 1.5 * v / via.rampS * kTrackerPeriodS);
+    // From rest, and never faster a change of speed than the S-curve's.
+    EXPECT_LT(firstSpeedAfter, 0.01 * v);
+    EXPECT_LE(largestChangeAfter, maxSpeedChange * 1.001 + 1e-12);
+    // From N_1 on, the law is a whole new smooth start and stop over the rest of the path.
+    const FeedTimeLaw rest(plan.nominalDurationS() - plan.nominalTimeAt(plan.fineIndexOfCoarse(1)),
+                           via.rampS);
+    EXPECT_NEAR(out.motionS, atN1S + rest.motionDurationS(), 1e-9);
+    EXPECT_GT(out.motionS, plan.motionDurationS() + 1.0);  // the restart's cost
     // The desired feed never jumps: no cycle moves it further than the nominal speed would.
     EXPECT_LE(maxStepM, v * kTrackerPeriodS * (1.0 + 1e-9));
 }
