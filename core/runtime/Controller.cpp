@@ -92,6 +92,7 @@ void Controller::stopWinches() {
         }
     }
     partRatePulsesPerS_.fill(0.0);  // nothing pending any more
+    owedStretchActive_ = false;     // what is owed now goes out on the next stretch
 }
 
 void Controller::refuse(const SafetyText& reason) {
@@ -129,9 +130,10 @@ CommandResult Controller::command(OperatorCommand command) {
             haveLegTargets_ = false;
             for (auto& q : quantisers_) q.reset();
             commandedCoarse_ = 0;
-            partsSent_ = 0;
+            orderedToProgress_ = 0.0;
             issuedPulses_.fill(0);
             owedPulses_.fill(0);
+            owedStretchActive_ = false;
             arrivedIndex_ = -1;
             break;
         }
@@ -146,6 +148,7 @@ CommandResult Controller::command(OperatorCommand command) {
         case OperatorCommand::Abort:
             stopWinches();
             owedPulses_.fill(0);  // the path is given up
+            owedStretchActive_ = false;
             if (worker_) worker_->stop();
             worker_.reset();
             sync_.reset();
@@ -189,8 +192,9 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     outerCorrectionM_.fill(0.0);
     deviationSeeded_ = false;
     commandedCoarse_ = 0;
-    partsSent_ = 0;
+    orderedToProgress_ = 0.0;
     owedPulses_.fill(0);
+    owedStretchActive_ = false;
     arrivedIndex_ = -1;
     for (auto& q : quantisers_) q.reset();
     worker_->start();
@@ -273,22 +277,19 @@ void Controller::updateArrival() {
     if (arrived) arrivedIndex_ = std::max(arrivedIndex_, commandedCoarse_);
 }
 
-int Controller::winchPartsOfStep(int step) const {
-    if (sync_->stepAtCruise(step)) return 1;
-    const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
-                         sync_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+double Controller::nextPartEnd(int step, double fromProgress) const {
+    const double end = plan_->fineIndexOfCoarse(step + 1);
+    if (sync_->stepAtCruise(step)) return end;
+    // What is left of the step, cut in parts of equal motion time of about one order period:
+    // the winches' speed changes by the same small amount at each. Recomputed from where the
+    // ordering stands, so that a new time law (a restart) re-cuts only what is left.
+    const double t0 = sync_->motionTimeAt(fromProgress);
+    const double t1 = sync_->motionTimeAt(end);
     const double period = std::max(1e-3, options_.winchOrderPeriodInRampsS);
-    return std::clamp(static_cast<int>(std::ceil(stepS / period - 1e-9)), 1, kMaxPartsPerStep);
-}
-
-double Controller::partStartProgress(int step, int part, int parts) const {
-    const int first = plan_->fineIndexOfCoarse(step);
-    if (part <= 0) return first;
-    if (part >= parts) return plan_->fineIndexOfCoarse(step + 1);
-    // Parts of equal motion time: the winches' speed changes by the same small amount at each.
-    const double t0 = sync_->motionTimeAt(first);
-    const double t1 = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1));
-    return sync_->progressAtMotionTime(t0 + (t1 - t0) * part / parts);
+    const int parts =
+        std::clamp(static_cast<int>(std::ceil((t1 - t0) / period - 1e-9)), 1, kMaxPartsPerStep);
+    if (parts == 1) return end;
+    return std::min(end, sync_->progressAtMotionTime(t0 + (t1 - t0) / parts));
 }
 
 void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
@@ -302,46 +303,69 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     const double leadS = std::max(options_.winchOrderLeadS, 2.5 * cyclePeriodS);
     const double dueMotionS = sync_->motionTimeAt(progress) + (moving ? leadS : 0.0);
     int sent = 0;
+    if (moving) commandOwedPulses(progress, leadS, nowS);
     while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount() &&
            sent < kMaxWinchOrdersPerCycle) {
         const int step = commandedCoarse_;
-        const int parts = winchPartsOfStep(step);
-        const double start = partStartProgress(step, partsSent_, parts);
+        const double start = orderedToProgress_;
+        const bool firstPart = start <= plan_->fineIndexOfCoarse(step);
         const bool left = progress > start + 1e-9;
         const bool early = moving && dueMotionS > sync_->motionTimeAt(start) &&
-                           (partsSent_ > 0 || arrivedIndex_ >= step);
+                           (!firstPart || arrivedIndex_ >= step);
         if (!left && !early) break;
-        if (!commandWinchPart(step, partsSent_, parts, nowS)) return;
+        const double end = nextPartEnd(step, start);
+        if (!commandWinchPart(step, start, end, firstPart, nowS)) return;
         ++sent;
-        if (++partsSent_ == parts) {
-            partsSent_ = 0;
+        orderedToProgress_ = end;
+        if (end >= plan_->fineIndexOfCoarse(step + 1)) {
             commandedCoarse_ = step + 1;
+            orderedToProgress_ = plan_->fineIndexOfCoarse(commandedCoarse_);
         }
     }
-    if (sent == 0 && moving) commandOwedPulses(progress, nowS);
 }
 
-void Controller::commandOwedPulses(double progress, double nowS) {
+void Controller::commandOwedPulses(double progress, double leadS, double nowS) {
     bool owed = false;
     for (const std::int64_t p : owedPulses_) owed = owed || p != 0;
-    if (!owed) return;
-    // Owed since a stop: what the stopped parts still had to wind, due by the end of the last
-    // part ordered, which is where the next part to order begins.
-    const int step = std::min(commandedCoarse_, plan_->stepCount() - 1);
-    const double partEnd = commandedCoarse_ >= plan_->stepCount()
-                               ? plan_->lastFineIndex()
-                               : partStartProgress(step, partsSent_, winchPartsOfStep(step));
-    const double untilEndS =
-        std::max(0.1, sync_->motionTimeAt(partEnd) - sync_->motionTimeAt(progress));
+    if (!owed) {
+        owedStretchActive_ = false;
+        return;
+    }
+    if (!owedStretchActive_) {
+        // Owed since a stop: what the stopped orders still had to wind, due between here and
+        // the end of the last order, where the next part begins. They go out in slices along
+        // the feed's law (which sets off again from rest), as the parts do.
+        owedStretchActive_ = true;
+        owedFromProgress_ = progress;
+        owedToProgress_ = std::max(progress, orderedToProgress_);
+        owedSliceStart_ = progress;
+        owedTotal_ = owedPulses_;
+        owedSent_.fill(0);
+    }
+    const double startS = sync_->motionTimeAt(owedSliceStart_);
+    if (!(sync_->motionTimeAt(progress) + leadS > startS)) return;
+    const double endS = sync_->motionTimeAt(owedToProgress_);
+    const double period = std::max(1e-3, options_.winchOrderPeriodInRampsS);
+    double sliceEnd = owedToProgress_;
+    if (endS - startS > 1.5 * period)
+        sliceEnd = std::min(owedToProgress_, sync_->progressAtMotionTime(startS + period));
+    const double span = owedToProgress_ - owedFromProgress_;
+    const double before = span > 0.0 ? (owedSliceStart_ - owedFromProgress_) / span : 0.0;
+    const double after = span > 0.0 ? (sliceEnd - owedFromProgress_) / span : 1.0;
+    const double sliceS = std::max(1e-3, sync_->motionTimeAt(sliceEnd) - startS);
+    const double ahead = std::max(0.0, startS - sync_->motionTimeAt(progress));
     devices::PulseCommand order;
+    std::array<std::int64_t, kCableCount> pulses{};
     std::array<double, kCableCount> rates{};
     for (int i = 0; i < kCableCount; ++i) {
-        // The new frequency applies to what the card holds already (a part ordered since).
-        const double held = static_cast<double>(drivesFeedback_.pendingPulses[i] + owedPulses_[i]);
-        rates[i] = held / untilEndS;
-        order.channels[i].pulses = static_cast<std::int32_t>(owedPulses_[i]);
+        const double total = static_cast<double>(owedTotal_[i]);
+        pulses[i] = std::llround(total * after) - owedSent_[i];
+        const double ideal = total * (after - before);
+        const double held = partRatePulsesPerS_[i] * ahead + ideal;
+        rates[i] = ideal / sliceS;
+        order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
         order.channels[i].frequencyHz =
-            owedPulses_[i] == 0 ? 0.0 : std::max(1.0, std::abs(rates[i]));
+            pulses[i] == 0 ? 0.0 : std::max(1.0, std::abs(held) / (ahead + sliceS));
     }
     SafetyText reason;
     if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
@@ -350,22 +374,24 @@ void Controller::commandOwedPulses(double progress, double nowS) {
     }
     if (!drives_.command(order).ok()) return;
     for (int i = 0; i < kCableCount; ++i) {
-        issuedPulses_[i] += owedPulses_[i];
-        if (owedPulses_[i] != 0) partRatePulsesPerS_[i] = rates[i];
+        issuedPulses_[i] += pulses[i];
+        owedSent_[i] += pulses[i];
+        owedPulses_[i] -= pulses[i];
+        if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];
     }
-    owedPulses_.fill(0);
+    owedSliceStart_ = sliceEnd;
+    if (sliceEnd >= owedToProgress_) owedStretchActive_ = false;  // what is left is rounding
     snapshot_.winchOrder = order;
     snapshot_.winchesCommanded = true;
 }
 
-bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
+bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool firstPart,
+                                  double nowS) {
     const CoarsePlan* from = planAt(step);
     const CoarsePlan* to = planAt(step + 1);
     if (from == nullptr || to == nullptr) return false;
     const auto& previous = targetPulses_[static_cast<std::size_t>(step) % targetPulses_.size()];
     auto& target = targetPulses_[static_cast<std::size_t>(step + 1) % targetPulses_.size()];
-    const double fineFrom = partStartProgress(step, part, parts);
-    const double fineTo = partStartProgress(step, part + 1, parts);
     // The cable lengths change linearly along the step; fine points are even along it.
     const double share = (fineTo - fineFrom) / plan_->finePerStep();
     // The order goes out a little before the part begins (the lead); the card then emits what
@@ -376,7 +402,7 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
         std::max(1e-3, sync_->motionTimeAt(fineTo) - sync_->motionTimeAt(fineFrom));
     const double leadS = std::max(
         0.0, sync_->motionTimeAt(fineFrom) - sync_->motionTimeAt(snapshot_.sync.fineProgress));
-    if (part == 0) {
+    if (firstPart) {
         // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
         // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
         stepCorrectionM_.fill(0.0);
@@ -434,7 +460,7 @@ bool Controller::commandWinchPart(int step, int part, int parts, double nowS) {
     for (int i = 0; i < kCableCount; ++i)
         if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];  // 0 pulses: the card keeps on
     for (int i = 0; i < kCableCount; ++i) {
-        if (part == 0) target[i] = previous[i];
+        if (firstPart) target[i] = previous[i];
         target[i] += pulses[i];
         issuedPulses_[i] += pulses[i];
         outerCorrectionM_[i] += stepCorrectionM_[i] * share;

@@ -136,18 +136,18 @@ class Controller {
     void updateArrival();
     /// Winch orders the feed's progress has made due (see commandWinchPart).
     void commandDueWinchOrders(double nowS, double cyclePeriodS);
-    /// The pulses a stop discarded, ordered again to be wound by the end of the last part.
-    void commandOwedPulses(double progress, double nowS);
-    /// One order of step `step` (N_step -> N_step+1) cut in `parts` parts of equal motion time:
-    /// the part's pulses at the frequency that spreads them over the part's duration under the
-    /// feed's time law. False (nothing sent, nothing counted) when refused.
-    bool commandWinchPart(int step, int part, int parts, double nowS);
-    /// One order per step at cruise (the paper's); in a ramp, one per winchOrderPeriodInRampsS
-    /// of motion, so that the winches' speed follows the feed's S-curve closely rather than in
+    /// The pulses a stop discarded, ordered again in slices along the feed's law, to be wound
+    /// by the end of the last part ordered.
+    void commandOwedPulses(double progress, double leadS, double nowS);
+    /// One order for the stretch [fineFrom, fineTo] of step `step` (N_step -> N_step+1): its
+    /// pulses at the frequency that spreads them over its duration under the feed's time law.
+    /// False (nothing sent, nothing counted) when refused.
+    bool commandWinchPart(int step, double fineFrom, double fineTo, bool firstPart, double nowS);
+    /// Where the next order of step `step`, from `fromProgress` on, ends: the step's end at
+    /// cruise (one order per step, the paper's); in a ramp, about winchOrderPeriodInRampsS of
+    /// motion on, so that the winches' speed follows the feed's S-curve closely rather than in
     /// 1 s stairs (each stair a velocity step that kicks the cabin's modes).
-    int winchPartsOfStep(int step) const;
-    /// Fine progress at which part `part` of `parts` of step `step` begins.
-    double partStartProgress(int step, int part, int parts) const;
+    double nextPartEnd(int step, double fromProgress) const;
     static constexpr int kMaxPartsPerStep = 1000;
     static constexpr int kMaxWinchOrdersPerCycle = 4;
     bool computePlatformPose(const FeedTarget& feed, Vec6& poseLocal);
@@ -185,13 +185,20 @@ class Controller {
     // Winches: pulses issued per cable since homing, and the totals at each commanded point.
     std::array<devices::PulseQuantiser, kCableCount> quantisers_;
     std::array<std::array<std::int64_t, kCableCount>, MacroPlanWorker::kQueueCapacity>
-        targetPulses_{};       ///< by coarse index % capacity
-    int commandedCoarse_ = 0;  ///< the last point every part of whose step was ordered
-    int partsSent_ = 0;        ///< parts of step commandedCoarse_ ordered so far
+        targetPulses_{};              ///< by coarse index % capacity
+    int commandedCoarse_ = 0;         ///< the last point every part of whose step was ordered
+    double orderedToProgress_ = 0.0;  ///< fine progress up to which lengths have been ordered
     std::array<std::int64_t, kCableCount> issuedPulses_{};  ///< ordered since homing
-    std::array<std::int64_t, kCableCount> owedPulses_{};    ///< discarded by a stop
-    std::array<double, kCableCount> outerCorrectionM_{};    ///< applied so far, per cable
-    std::array<double, kCableCount> stepCorrectionM_{};     ///< of the step being ordered
+    std::array<std::int64_t, kCableCount> owedPulses_{};    ///< discarded by a stop, unsent
+    // The stretch along which the owed pulses go out again (see commandOwedPulses).
+    bool owedStretchActive_ = false;
+    double owedFromProgress_ = 0.0;
+    double owedToProgress_ = 0.0;
+    double owedSliceStart_ = 0.0;
+    std::array<std::int64_t, kCableCount> owedTotal_{};
+    std::array<std::int64_t, kCableCount> owedSent_{};
+    std::array<double, kCableCount> outerCorrectionM_{};  ///< applied so far, per cable
+    std::array<double, kCableCount> stepCorrectionM_{};   ///< of the step being ordered
     /// Signed pulse rate each channel's last order was scheduled at (0 after a stop).
     std::array<double, kCableCount> partRatePulsesPerS_{};
     int arrivedIndex_ = -1;

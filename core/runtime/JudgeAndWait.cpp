@@ -40,6 +40,13 @@ void JudgeAndWait::reset() {
     state_.law = plan_.timeLaw();
 }
 
+void JudgeAndWait::restartFromHere() {
+    state_.lawStartNominalS = plan_.nominalTimeAt(state_.fineIndex + state_.fraction);
+    state_.lawStartMotionS = state_.motionS;
+    state_.law =
+        FeedTimeLaw(plan_.nominalDurationS() - state_.lawStartNominalS, plan_.timeLaw().rampS());
+}
+
 double JudgeAndWait::motionTimeAt(double fineProgress) const {
     const double nominalS = plan_.nominalTimeAt(fineProgress) - state_.lawStartNominalS;
     // Before the law's start (behind the feed): at the speed it left there, nominal.
@@ -102,6 +109,14 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
     }
     state_.waitEnded = false;
     state_.elapsedS += input.dtS;
+    if (input.dtS == 0.0) {
+        // The feed's clock is held (an operator hold, a tracker dropout): wherever it stands,
+        // it will set off again on a smooth start.
+        state_.clockHeld = !state_.finished && !state_.waiting;
+    } else if (state_.clockHeld) {
+        state_.clockHeld = false;
+        restartFromHere();
+    }
     const int perStep = plan_.finePerStep();
     const int steps = plan_.stepCount();
     const int last = plan_.lastFineIndex();
@@ -123,13 +138,8 @@ SyncStatus JudgeAndWait::update(const MacroProgress& input, SyncOutput& output) 
                 beginOrContinueWait(k, state_.cause, remainingS);
                 endWait();
                 state_.finished = k == steps;
-                if (!state_.finished && k > 0) {
-                    // The feed stood still: it sets off again on a smooth start from here.
-                    state_.lawStartNominalS = plan_.nominalTimeAt(state_.fineIndex);
-                    state_.lawStartMotionS = state_.motionS;
-                    state_.law = FeedTimeLaw(plan_.nominalDurationS() - state_.lawStartNominalS,
-                                             plan_.timeLaw().rampS());
-                }
+                // The feed stood still: it sets off again on a smooth start from here.
+                if (!state_.finished && k > 0) restartFromHere();
                 break;
             }
             if (k == steps) {

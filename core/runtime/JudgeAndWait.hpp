@@ -96,10 +96,11 @@ class JudgeAndWait {
 
     const ViaPointPlan& plan() const { return plan_; }
 
-    /// The feed's time law as it now stands: the plan's, and after a wait a new smooth start
-    /// from the synchronised point where the feed waited (a wait is an abrupt stop, the
-    /// restart need not be). Motion time at fine progress (from the law's start on), its
-    /// inverse, and whether step `step` runs at the nominal speed throughout.
+    /// The feed's time law as it now stands: the plan's, and after a wait, or a cycle in which
+    /// the clock was held (dtS 0: an operator hold, a tracker dropout), a new smooth start from
+    /// where the feed stood (the stop is abrupt, the restart need not be). Motion time at fine
+    /// progress (from the law's start on), its inverse, and whether step `step` runs at the nominal
+    /// speed throughout.
     double motionTimeAt(double fineProgress) const;
     double progressAtMotionTime(double motionS) const;
     bool stepAtCruise(int step) const;
@@ -109,6 +110,8 @@ class JudgeAndWait {
         return state_.fraction == 0.0 && state_.fineIndex % plan_.finePerStep() == 0;
     }
     void beginOrContinueWait(int coarseIndex, WaitCause cause, double heldS);
+    /// A new smooth start (and the plan's stop) from where the feed stands.
+    void restartFromHere();
     void endWait();
     void fill(SyncStatus status, SyncOutput& output) const;
 
@@ -133,6 +136,7 @@ class JudgeAndWait {
         FeedTimeLaw law;
         double lawStartNominalS = 0.0;
         double lawStartMotionS = 0.0;
+        bool clockHeld = false;  ///< dtS was 0 while the feed was moving
     };
 
     ViaPointPlan plan_;

@@ -184,7 +184,8 @@ TEST(SmoothStart, AnOperatorHoldMidStepLosesNoCable) {
     // A hold stops the winches where they are and the card discards what it held; those pulses
     // are owed to the plan and go out again on resume. At cruise in the middle of a step, and
     // inside the start ramp, the run still ends with every winch where the undisturbed run
-    // ends (within the pulses the card emits between the last read and the stop).
+    // ends (within the pulses the card emits between the last read and the stop). The feed and
+    // the winches set off again on a smooth start.
     const LineRun reference = runLine(2.0);
     ASSERT_TRUE(reference.finished);
     for (double holdAtS : {100.05, 100.5, 1.3}) {
@@ -195,7 +196,20 @@ TEST(SmoothStart, AnOperatorHoldMidStepLosesNoCable) {
                 static_cast<double>(held.finalEncoderCounts[static_cast<std::size_t>(i)]),
                 static_cast<double>(reference.finalEncoderCounts[static_cast<std::size_t>(i)]), 2.0)
                 << "hold at " << holdAtS << ", winch " << i + 1;
-        EXPECT_NEAR(held.endS, reference.endS + 0.5, 0.1) << holdAtS;  // the hold's time
+        if (holdAtS > 50.0) {
+            // At cruise: the hold's 0.5 s and the half ramp a smooth start from rest costs.
+            EXPECT_NEAR(held.endS, reference.endS + 0.5 + 1.0, 0.1) << holdAtS;
+            // The winches set off again slowly, not at the speed they had.
+            const double cruiseHz = cruiseFrequency(reference);
+            for (const OrderSeen& o : held.orders) {
+                if (o.trackingS < holdAtS + 0.5) continue;
+                EXPECT_LT(o.topFrequencyHz, 0.1 * cruiseHz) << holdAtS;
+                break;
+            }
+        } else {
+            EXPECT_GT(held.endS, reference.endS + 0.5) << holdAtS;
+            EXPECT_LT(held.endS, reference.endS + 1.6) << holdAtS;
+        }
     }
 }
 
