@@ -301,9 +301,10 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     // step ahead of winches not yet seen at its start, and a bounded number of orders a cycle.
     const bool moving = snapshot_.sync.status == SyncStatus::Moving;
     const double leadS = std::max(options_.winchOrderLeadS, 2.5 * cyclePeriodS);
-    const double dueMotionS = sync_->motionTimeAt(progress) + (moving ? leadS : 0.0);
+    const double nowMotionS = sync_->motionTimeAt(progress);
+    const double dueMotionS = nowMotionS + (moving ? leadS : 0.0);
     int sent = 0;
-    if (moving) commandOwedPulses(progress, leadS, nowS);
+    if (moving) commandOwedPulses(progress, nowMotionS, dueMotionS, nowS);
     while (commandedCoarse_ + 1 <= plannedThrough_ && commandedCoarse_ < plan_->stepCount() &&
            sent < kMaxWinchOrdersPerCycle) {
         const int step = commandedCoarse_;
@@ -314,7 +315,7 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
                            (!firstPart || arrivedIndex_ >= step);
         if (!left && !early) break;
         const double end = nextPartEnd(step, start);
-        if (!commandWinchPart(step, start, end, firstPart, nowS)) return;
+        if (!commandWinchPart(step, start, end, firstPart, nowMotionS, nowS)) return;
         ++sent;
         orderedToProgress_ = end;
         if (end >= plan_->fineIndexOfCoarse(step + 1)) {
@@ -324,7 +325,53 @@ void Controller::commandDueWinchOrders(double nowS, double cyclePeriodS) {
     }
 }
 
-void Controller::commandOwedPulses(double progress, double leadS, double nowS) {
+bool Controller::sendWinchOrder(const std::array<std::int64_t, kCableCount>& pulses,
+                                const std::array<double, kCableCount>& idealPulses, double aheadS,
+                                double spanS, double nowS) {
+    // The order goes out a little before its stretch begins (aheadS, the lead); the card then
+    // emits what is left of the previous order at the new frequency too. So the frequency
+    // spreads that rest, as scheduled, and this order over the time to the stretch's end: the
+    // train keeps to the schedule through a ramp instead of drifting ahead of it. The exact
+    // rate, not the rounded count over the duration: rounded counts make the speed jump by a
+    // pulse per order in patterns whose frequencies sweep through the cabin's modes in a ramp
+    // (the card carries its phase while pulses are pending).
+    devices::PulseCommand order;
+    std::array<double, kCableCount> rates{};
+    for (int i = 0; i < kCableCount; ++i) {
+        // What the card still holds: as scheduled, nudged towards the count it reports so that
+        // no error persists (the count alone is a whole number, whose jitter at a few pulses
+        // an order would shake the cabin).
+        const double scheduled = partRatePulsesPerS_[i] * aheadS;
+        const double held =
+            scheduled + kPendingCorrection *
+                            (static_cast<double>(drivesFeedback_.pendingPulses[i]) - scheduled);
+        rates[i] = idealPulses[i] / spanS;
+        order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
+        order.channels[i].frequencyHz =
+            pulses[i] == 0 ? 0.0
+                           : std::max(1.0, std::abs(held + idealPulses[i]) / (aheadS + spanS));
+    }
+    SafetyText reason;
+    if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
+        refuse(reason);
+        return false;
+    }
+    const devices::Result r = drives_.command(order);
+    if (!r.ok()) {
+        refuse(formatted("winch command: %s", r.reason.c_str()));
+        return false;
+    }
+    for (int i = 0; i < kCableCount; ++i) {
+        issuedPulses_[i] += pulses[i];
+        if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];  // 0 pulses: the card keeps on
+    }
+    snapshot_.winchOrder = order;
+    snapshot_.winchesCommanded = true;
+    return true;
+}
+
+void Controller::commandOwedPulses(double progress, double nowMotionS, double dueMotionS,
+                                   double nowS) {
     bool owed = false;
     for (const std::int64_t p : owedPulses_) owed = owed || p != 0;
     if (!owed) {
@@ -343,7 +390,7 @@ void Controller::commandOwedPulses(double progress, double leadS, double nowS) {
         owedSent_.fill(0);
     }
     const double startS = sync_->motionTimeAt(owedSliceStart_);
-    if (!(sync_->motionTimeAt(progress) + leadS > startS)) return;
+    if (!(dueMotionS > startS)) return;
     const double endS = sync_->motionTimeAt(owedToProgress_);
     const double period = std::max(1e-3, options_.winchOrderPeriodInRampsS);
     double sliceEnd = owedToProgress_;
@@ -352,41 +399,26 @@ void Controller::commandOwedPulses(double progress, double leadS, double nowS) {
     const double span = owedToProgress_ - owedFromProgress_;
     const double before = span > 0.0 ? (owedSliceStart_ - owedFromProgress_) / span : 0.0;
     const double after = span > 0.0 ? (sliceEnd - owedFromProgress_) / span : 1.0;
-    const double sliceS = std::max(1e-3, sync_->motionTimeAt(sliceEnd) - startS);
-    const double ahead = std::max(0.0, startS - sync_->motionTimeAt(progress));
-    devices::PulseCommand order;
     std::array<std::int64_t, kCableCount> pulses{};
-    std::array<double, kCableCount> rates{};
+    std::array<double, kCableCount> ideal{};
     for (int i = 0; i < kCableCount; ++i) {
         const double total = static_cast<double>(owedTotal_[i]);
         pulses[i] = std::llround(total * after) - owedSent_[i];
-        const double ideal = total * (after - before);
-        const double held = partRatePulsesPerS_[i] * ahead + ideal;
-        rates[i] = ideal / sliceS;
-        order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
-        order.channels[i].frequencyHz =
-            pulses[i] == 0 ? 0.0 : std::max(1.0, std::abs(held) / (ahead + sliceS));
+        ideal[i] = total * (after - before);
     }
-    SafetyText reason;
-    if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
-        refuse(reason);
+    if (!sendWinchOrder(pulses, ideal, std::max(0.0, startS - nowMotionS),
+                        std::max(1e-3, sync_->motionTimeAt(sliceEnd) - startS), nowS))
         return;
-    }
-    if (!drives_.command(order).ok()) return;
     for (int i = 0; i < kCableCount; ++i) {
-        issuedPulses_[i] += pulses[i];
         owedSent_[i] += pulses[i];
         owedPulses_[i] -= pulses[i];
-        if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];
     }
     owedSliceStart_ = sliceEnd;
     if (sliceEnd >= owedToProgress_) owedStretchActive_ = false;  // what is left is rounding
-    snapshot_.winchOrder = order;
-    snapshot_.winchesCommanded = true;
 }
 
 bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool firstPart,
-                                  double nowS) {
+                                  double nowMotionS, double nowS) {
     const CoarsePlan* from = planAt(step);
     const CoarsePlan* to = planAt(step + 1);
     if (from == nullptr || to == nullptr) return false;
@@ -394,21 +426,13 @@ bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool
     auto& target = targetPulses_[static_cast<std::size_t>(step + 1) % targetPulses_.size()];
     // The cable lengths change linearly along the step; fine points are even along it.
     const double share = (fineTo - fineFrom) / plan_->finePerStep();
-    // The order goes out a little before the part begins (the lead); the card then emits what
-    // is left of the previous part at the new frequency too. So the frequency spreads the rest
-    // of the previous part, as scheduled, and this part over the time until this part's end:
-    // the train keeps to the schedule through a ramp instead of drifting ahead of it.
-    const double partS =
-        std::max(1e-3, sync_->motionTimeAt(fineTo) - sync_->motionTimeAt(fineFrom));
-    const double leadS = std::max(
-        0.0, sync_->motionTimeAt(fineFrom) - sync_->motionTimeAt(snapshot_.sync.fineProgress));
+    const double fromS = sync_->motionTimeAt(fineFrom);
     if (firstPart) {
         // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
         // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
         stepCorrectionM_.fill(0.0);
         if (options_.outerLoop && deviationSeeded_) {
-            const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) -
-                                 sync_->motionTimeAt(plan_->fineIndexOfCoarse(step));
+            const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) - fromS;
             const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
             for (int i = 0; i < kCableCount; ++i) {
                 const double correction =
@@ -419,54 +443,26 @@ bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool
             }
         }
     }
-    devices::PulseCommand order;
     std::array<devices::PulseQuantiser, kCableCount> quantisers = quantisers_;
     std::array<std::int64_t, kCableCount> pulses{};
-    std::array<double, kCableCount> rates{};
+    std::array<double, kCableCount> ideal{};
     for (int i = 0; i < kCableCount; ++i) {
         const double deltaM =
             (to->unstretchedLengthsM[i] - from->unstretchedLengthsM[i] + stepCorrectionM_[i]) *
             share;
         pulses[i] = quantisers[i].take(deltaM);
-        order.channels[i].pulses = static_cast<std::int32_t>(pulses[i]);
-        // The exact rate, not the rounded count over the duration: rounded counts make the
-        // speed jump by a pulse per part in patterns whose frequencies sweep through the
-        // cabin's modes in a ramp. The card carries its phase while pulses are pending.
-        const double idealPulses = cableUnits_.pulsesFromMetres(deltaM);
-        // What the card still holds of the previous part: as scheduled, nudged towards the
-        // count it reports so that no error persists (the count alone is a whole number,
-        // whose jitter at a few pulses a part would shake the cabin).
-        const double scheduled = partRatePulsesPerS_[i] * leadS;
-        const double held =
-            scheduled + kPendingCorrection *
-                            (static_cast<double>(drivesFeedback_.pendingPulses[i]) - scheduled);
-        const double heldPulses = held + idealPulses;
-        rates[i] = idealPulses / partS;
-        order.channels[i].frequencyHz =
-            pulses[i] == 0 ? 0.0 : std::max(1.0, std::abs(heldPulses) / (leadS + partS));
+        ideal[i] = cableUnits_.pulsesFromMetres(deltaM);
     }
-    SafetyText reason;
-    if (!supervisor_.gateWinchCommand(order, nowS, reason)) {
-        refuse(reason);
+    if (!sendWinchOrder(pulses, ideal, std::max(0.0, fromS - nowMotionS),
+                        std::max(1e-3, sync_->motionTimeAt(fineTo) - fromS), nowS))
         return false;
-    }
-    const devices::Result r = drives_.command(order);
-    if (!r.ok()) {
-        refuse(formatted("winch command: %s", r.reason.c_str()));
-        return false;
-    }
     // Sent: only now do the quantisers' remainders and the totals move on.
     quantisers_ = quantisers;
-    for (int i = 0; i < kCableCount; ++i)
-        if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];  // 0 pulses: the card keeps on
     for (int i = 0; i < kCableCount; ++i) {
         if (firstPart) target[i] = previous[i];
         target[i] += pulses[i];
-        issuedPulses_[i] += pulses[i];
         outerCorrectionM_[i] += stepCorrectionM_[i] * share;
     }
-    snapshot_.winchOrder = order;
-    snapshot_.winchesCommanded = true;
     return true;
 }
 
@@ -566,19 +562,15 @@ void Controller::beginPreadjust(double nowS) {
     }
 }
 
-Vec6 Controller::plannedCabinAt(double coarseProgress) const {
-    if (!plan_) return Vec6::Zero();
+Vec6 Controller::interpolatedCabinTarget() const {
+    if (!plan_ || !sync_) return Vec6::Zero();
+    const double coarseProgress = snapshot_.sync.fineProgress / plan_->finePerStep();
     const int k = std::clamp(static_cast<int>(std::floor(coarseProgress)), 0, plan_->stepCount());
     const CoarsePlan* a = planAt(k);
     const CoarsePlan* b = planAt(std::min(k + 1, plan_->stepCount()));
     if (a == nullptr) return Vec6::Zero();
     if (b == nullptr) return a->cabinPose;
     return a->cabinPose + std::clamp(coarseProgress - k, 0.0, 1.0) * (b->cabinPose - a->cabinPose);
-}
-
-Vec6 Controller::interpolatedCabinTarget() const {
-    if (!plan_ || !sync_) return Vec6::Zero();
-    return plannedCabinAt(snapshot_.sync.fineProgress / plan_->finePerStep());
 }
 
 void Controller::streamLegs(const Vec6& requestedM, double nowS) {

@@ -138,11 +138,17 @@ class Controller {
     void commandDueWinchOrders(double nowS, double cyclePeriodS);
     /// The pulses a stop discarded, ordered again in slices along the feed's law, to be wound
     /// by the end of the last part ordered.
-    void commandOwedPulses(double progress, double leadS, double nowS);
-    /// One order for the stretch [fineFrom, fineTo] of step `step` (N_step -> N_step+1): its
-    /// pulses at the frequency that spreads them over its duration under the feed's time law.
+    void commandOwedPulses(double progress, double nowMotionS, double dueMotionS, double nowS);
+    /// One order for the stretch [fineFrom, fineTo] of step `step` (N_step -> N_step+1).
     /// False (nothing sent, nothing counted) when refused.
-    bool commandWinchPart(int step, double fineFrom, double fineTo, bool firstPart, double nowS);
+    bool commandWinchPart(int step, double fineFrom, double fineTo, bool firstPart,
+                          double nowMotionS, double nowS);
+    /// Sends `pulses` (exactly `idealPulses` before rounding) for a stretch that begins aheadS
+    /// of motion from now and lasts spanS, through the supervisor's gate; on success counts
+    /// them as issued. Shared by the parts and the owed slices.
+    bool sendWinchOrder(const std::array<std::int64_t, kCableCount>& pulses,
+                        const std::array<double, kCableCount>& idealPulses, double aheadS,
+                        double spanS, double nowS);
     /// Where the next order of step `step`, from `fromProgress` on, ends: the step's end at
     /// cruise (one order per step, the paper's); in a ramp, about winchOrderPeriodInRampsS of
     /// motion on, so that the winches' speed follows the feed's S-curve closely rather than in
@@ -159,8 +165,6 @@ class Controller {
     void beginPreadjust(double nowS);
     /// The planned cabin pose at the feed's progress: where the cabin should be now.
     Vec6 interpolatedCabinTarget() const;
-    /// The planned cabin pose at fractional coarse progress (linear between plans).
-    Vec6 plannedCabinAt(double coarseProgress) const;
     void refuse(const SafetyText& reason);
 
     Config config_;

@@ -80,13 +80,6 @@ double ViaPointPlan::progressAtNominalTime(double nominalS) const {
     return fineIndexOfCoarse(step) + within * via_.finePerCoarse;
 }
 
-bool ViaPointPlan::stepAtCruise(int step) const {
-    const int k = std::clamp(step, 0, stepCount_ - 1);
-    return timeLaw_.atCruise(
-        timeLaw_.motionAt(coarse_[static_cast<std::size_t>(k)].nominalTimeS),
-        timeLaw_.motionAt(coarse_[static_cast<std::size_t>(k) + 1].nominalTimeS));
-}
-
 double ViaPointPlan::fineSM(int fineIndex) const {
     const int f = std::clamp(fineIndex, 0, lastFineIndex());
     const int step = f / via_.finePerCoarse;

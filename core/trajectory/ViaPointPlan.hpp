@@ -52,15 +52,10 @@ class ViaPointPlan {
     /// both clamp to the plan.
     double nominalTimeAt(double fineProgress) const;
     double progressAtNominalTime(double nominalS) const;
-    /// Motion time at fractional fine progress (the time law applied), and its inverse.
+    /// Motion time at fractional fine progress on the plan's own law (a run without waits).
     double motionTimeAt(double fineProgress) const {
         return timeLaw_.motionAt(nominalTimeAt(fineProgress));
     }
-    double progressAtMotionTime(double motionS) const {
-        return progressAtNominalTime(timeLaw_.nominalAt(motionS));
-    }
-    /// Whether the feed runs at the nominal speed throughout step `step` (not in a ramp).
-    bool stepAtCruise(int step) const;
 
     const CoarseViaPoint& coarse(int index) const {
         return coarse_[static_cast<std::size_t>(index)];
