@@ -16,6 +16,14 @@ const char* toString(Transition transition) {
     return "?";
 }
 
+Result Lifecycle::admit(Transition transition, const char* device, bool answering) const {
+    if (Result r = check(transition, device); !r.ok()) return r;
+    if (!answering)
+        return Result::failure(ResultCode::NoResponse, "%s: %s not answering", toString(transition),
+                               device);
+    return Result::success();
+}
+
 Result Lifecycle::check(Transition transition, const char* device) const {
     const char* what = toString(transition);
     const char* now = toString(state_);

@@ -20,6 +20,9 @@ class Lifecycle {
     /// Whether `transition` is allowed now; if not, a Refused result naming the state.
     /// `device` names the device in the reason ("pulse card").
     Result check(Transition transition, const char* device) const;
+    /// check(), then whether the device answers at all ("<transition>: <device> not
+    /// answering"): what a device asks before configure, activate and deactivate.
+    Result admit(Transition transition, const char* device, bool answering) const;
 
     /// Takes the transition (call after check() and after the device did its part).
     void complete(Transition transition);

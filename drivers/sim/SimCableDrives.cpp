@@ -90,18 +90,14 @@ void SimCableDrives::trip(int channel, std::uint32_t bits, const char* pattern, 
 }
 
 Result SimCableDrives::configure() {
-    if (Result r = lifecycle_.check(Transition::Configure, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "configure: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Configure, kName, answering()); !r.ok()) return r;
     for (int i = 0; i < kCableCount; ++i) plant_.setWinchEnabled(i, false);
     lifecycle_.complete(Transition::Configure);
     return Result::success();
 }
 
 Result SimCableDrives::activate() {
-    if (Result r = lifecycle_.check(Transition::Activate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "activate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Activate, kName, answering()); !r.ok()) return r;
     for (int i = 0; i < kCableCount; ++i) {
         Channel& c = channels_[static_cast<std::size_t>(i)];
         c.baseAngleRad = plant_.winchMotorAngleRad(i);
@@ -117,9 +113,7 @@ Result SimCableDrives::activate() {
 }
 
 Result SimCableDrives::deactivate() {
-    if (Result r = lifecycle_.check(Transition::Deactivate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "deactivate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Deactivate, kName, answering()); !r.ok()) return r;
     discardPending();
     holdReferences();
     for (int i = 0; i < kCableCount; ++i) plant_.setWinchEnabled(i, false);

@@ -49,17 +49,13 @@ void SimPoseTracker::clearTransit() {
 }
 
 Result SimPoseTracker::configure() {
-    if (Result r = lifecycle_.check(Transition::Configure, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "configure: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Configure, kName, answering()); !r.ok()) return r;
     lifecycle_.complete(Transition::Configure);
     return Result::success();
 }
 
 Result SimPoseTracker::activate() {
-    if (Result r = lifecycle_.check(Transition::Activate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "activate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Activate, kName, answering()); !r.ok()) return r;
     // The target is taken as acquired when the measurement starts.
     lock_ = TrackerLock::Locked;
     clearTransit();
@@ -70,9 +66,7 @@ Result SimPoseTracker::activate() {
 }
 
 Result SimPoseTracker::deactivate() {
-    if (Result r = lifecycle_.check(Transition::Deactivate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "deactivate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Deactivate, kName, answering()); !r.ok()) return r;
     clearTransit();
     lifecycle_.complete(Transition::Deactivate);
     return Result::success();

@@ -90,26 +90,20 @@ void SimStewartController::trip(int leg, std::uint32_t bits, const char* pattern
 }
 
 Result SimStewartController::configure() {
-    if (Result r = lifecycle_.check(Transition::Configure, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "configure: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Configure, kName, answering()); !r.ok()) return r;
     disableAxes();
     lifecycle_.complete(Transition::Configure);
     return Result::success();
 }
 
 Result SimStewartController::activate() {
-    if (Result r = lifecycle_.check(Transition::Activate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "activate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Activate, kName, answering()); !r.ok()) return r;
     lifecycle_.complete(Transition::Activate);  // axes stay disabled until enable()
     return Result::success();
 }
 
 Result SimStewartController::deactivate() {
-    if (Result r = lifecycle_.check(Transition::Deactivate, kName); !r.ok()) return r;
-    if (!answering())
-        return Result::failure(ResultCode::NoResponse, "deactivate: %s not answering", kName);
+    if (Result r = lifecycle_.admit(Transition::Deactivate, kName, answering()); !r.ok()) return r;
     disableAxes();
     lifecycle_.complete(Transition::Deactivate);
     return Result::success();
