@@ -13,8 +13,8 @@
 #include "app/m3ctl/Command.hpp"
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
-#include "core/statics/CabinStatics.hpp"
 #include "core/stewart/StewartKinematics.hpp"
+#include "core/trajectory/CabinStart.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 #include "drivers/sim/plant/Plant.hpp"
 
@@ -92,24 +92,11 @@ void addPlantCommand(CLI::App& app, Context& context) {
 
         // Where the controller would put the cabin: the zenith pose, theta by the planner,
         // lengths by the nominal statics.
-        const CabinTarget target =
-            cabinTargetFromFeed(zenithFocalPoint(config.reflector), Vec3::UnitZ(), config.stewart,
-                                config.planner.cabinTiltFraction);
-        ThetaPlanner planner(config, ThetaMethod::Nlopt);
-        ThetaPlanInput input;
-        input.positionM = target.positionM;
-        input.psiRad = target.psiRad;
-        input.phiRad = target.phiRad;
-        ThetaPlanOutput plan;
-        if (planner.update(input, plan) != ThetaPlanStatus::Ok)
-            throw RefusedError(std::string("zenith pose: ") + plan.reason);
-        Vec6 planned;
-        planned << target.positionM, target.psiRad, target.phiRad, plan.thetaRad;
-        const StaticsResult statics = CabinStatics(config).solve(planned);
-        if (statics.status != StaticsStatus::Ok)
-            throw RefusedError(std::string("zenith pose statics: ") + toString(statics.status));
-        std::array<double, kCableCount> lengths{};
-        for (int i = 0; i < kCableCount; ++i) lengths[i] = statics.cables[i].unstretchedLengthM;
+        const CabinStart start =
+            planCabinStart(config, FeedTarget{zenithFocalPoint(config.reflector), Vec3::UnitZ()});
+        if (!start.ok()) throw RefusedError(std::string("zenith pose: ") + start.reason);
+        const Vec6& planned = start.cabinPose;
+        const std::array<double, kCableCount>& lengths = start.lengthsM;
 
         sim::PlantSettings settings;
         settings.wind.meanSpeedMPerS = windMPerS;

@@ -10,6 +10,7 @@
 #include "core/planner/ThetaPlanner.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
+#include "core/trajectory/CabinStart.hpp"
 #include "core/trajectory/HoldFeedPath.hpp"
 #include "core/trajectory/LineFeedPath.hpp"
 #include "core/workspace/ReferencePaths.hpp"
@@ -88,19 +89,11 @@ SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
         options_.scenario == Scenario::PaperArc
             ? sampleArc(config_.reflector, ArcPath{}, 1.0).front()
             : feedTargetAt(config_.reflector, zenithFocalPoint(config_.reflector));
-    const CabinTarget cabin = cabinTargetFromFeed(start.positionM, start.axis, config_.stewart,
-                                                  config_.planner.cabinTiltFraction);
-    ThetaPlanner planner(config_, ThetaMethod::Nlopt);
-    ThetaPlanInput in;
-    in.positionM = cabin.positionM;
-    in.psiRad = cabin.psiRad;
-    in.phiRad = cabin.phiRad;
-    ThetaPlanOutput out;
-    if (planner.update(in, out) != ThetaPlanStatus::Ok)
-        throw std::runtime_error(std::string("scenario start infeasible: ") + out.reason);
-    for (int i = 0; i < kCableCount; ++i)
-        startLengthsM_[i] = out.statics.cables[i].unstretchedLengthM;
-    startCabinPose_ << cabin.positionM, cabin.psiRad, cabin.phiRad, out.thetaRad;
+    const CabinStart cabin = planCabinStart(config_, start);
+    if (!cabin.ok())
+        throw std::runtime_error(std::string("scenario start infeasible: ") + cabin.reason);
+    startLengthsM_ = cabin.lengthsM;
+    startCabinPose_ = cabin.cabinPose;
     const StewartGeometry stewart = StewartGeometry::fromConfig(config_.stewart);
     const sim::PlantSettleResult settled = plant_->settle(
         startLengthsM_, inverseKinematics(stewart, config_.stewart.homePose), startCabinPose_);

@@ -10,7 +10,9 @@
 #include <string>
 
 #include "core/config/ConfigLoader.hpp"
+#include "core/statics/CabinStatics.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
+#include "core/trajectory/CabinStart.hpp"
 #include "core/trajectory/HoldFeedPath.hpp"
 #include "core/trajectory/LineFeedPath.hpp"
 #include "core/trajectory/ViaPointPlan.hpp"
@@ -136,6 +138,28 @@ TEST_F(TrajectoryTest, LineIsConfigurable) {
     EXPECT_NEAR((line.at(0.8).positionM - Vec3(1.0, 1.2, 14.0)).norm(), 0.0, 1e-12);
     EXPECT_NEAR((line.at(99.0).positionM - Vec3(1.0, 1.2, 14.0)).norm(), 0.0, 1e-12);  // clamped
     EXPECT_NEAR((line.at(-1.0).positionM - start).norm(), 0.0, 1e-12);
+}
+
+TEST_F(TrajectoryTest, CabinStartIsAnEquilibriumForItsLengths) {
+    // The arc's first point: the cabin carries the feed there, and its lengths are those of the
+    // nominal statics at the planned pose (what the winch encoders' zero is calibrated to).
+    const FeedTarget feed{arc->at(0.0).positionM, arc->at(0.0).axis};
+    const CabinStart start = planCabinStart(config, feed);
+    ASSERT_TRUE(start.ok()) << start.reason;
+    const CabinTarget target = cabinTargetFromFeed(feed.positionM, feed.axis, config.stewart,
+                                                   config.planner.cabinTiltFraction);
+    EXPECT_LT((start.cabinPose.head<3>() - target.positionM).norm(), 1e-12);
+    const StaticsResult statics = CabinStatics(config).solve(start.cabinPose);
+    ASSERT_EQ(statics.status, StaticsStatus::Ok);
+    for (int i = 0; i < kCableCount; ++i)
+        EXPECT_NEAR(start.lengthsM[static_cast<std::size_t>(i)],
+                    statics.cables[i].unstretchedLengthM, 1e-9)
+            << i;
+    // Outside the towers there is no start.
+    const CabinStart outside =
+        planCabinStart(config, FeedTarget{Vec3(60.0, 0.0, 14.0), Vec3::UnitZ()});
+    EXPECT_FALSE(outside.ok());
+    EXPECT_GT(std::string(outside.reason).size(), 0u);
 }
 
 TEST_F(TrajectoryTest, HoldStaysAtItsPointForItsDuration) {

@@ -6,9 +6,8 @@
 #include "core/config/ConfigLoader.hpp"
 #include "core/feed/CabinTarget.hpp"
 #include "core/feed/FocalSurface.hpp"
-#include "core/planner/ThetaPlanner.hpp"
-#include "core/statics/CabinStatics.hpp"
 #include "core/stewart/StewartKinematics.hpp"
+#include "core/trajectory/CabinStart.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 #include "drivers/sim/plant/Plant.hpp"
 
@@ -29,20 +28,11 @@ struct PlannedStart {
 inline PlannedStart plannedStart(const Config& config, double zenithDeg = 0.0,
                                  double azimuthDeg = 0.0) {
     const Vec3 feed = focalPoint(config.reflector, degToRad(zenithDeg), degToRad(azimuthDeg));
-    const Vec3 axis = (config.reflector.centreM - feed).normalized();
-    const CabinTarget target =
-        cabinTargetFromFeed(feed, axis, config.stewart, config.planner.cabinTiltFraction);
-    ThetaPlanner planner(config, ThetaMethod::Nlopt);
-    ThetaPlanInput input;
-    input.positionM = target.positionM;
-    input.psiRad = target.psiRad;
-    input.phiRad = target.phiRad;
-    ThetaPlanOutput output;
-    planner.update(input, output);
+    const CabinStart planned =
+        planCabinStart(config, FeedTarget{feed, (config.reflector.centreM - feed).normalized()});
     PlannedStart start;
-    start.cabinPose << target.positionM, target.psiRad, target.phiRad, output.thetaRad;
-    const StaticsResult statics = CabinStatics(config).solve(start.cabinPose);
-    for (int i = 0; i < kCableCount; ++i) start.lengthsM[i] = statics.cables[i].unstretchedLengthM;
+    start.cabinPose = planned.cabinPose;
+    start.lengthsM = planned.lengthsM;
     const StewartGeometry geometry = StewartGeometry::fromConfig(config.stewart);
     start.homeLegsM = inverseKinematics(geometry, geometry.homePose);
     return start;
