@@ -51,6 +51,7 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
       tracker_(tracker),
       clock_(clock),
       stewart_(StewartGeometry::fromConfig(config.stewart)),
+      homeLegsM_(inverseKinematics(stewart_, config.stewart.homePose)),
       cableUnits_(config.winch),
       legUnits_(config.stewart),
       supervisor_(SafetyLimits::fromConfig(config)),
@@ -478,7 +479,7 @@ bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool
 // leaves the modes their damping; the deviation (model and calibration errors, wind) changes
 // slowly, so the low-pass costs little accuracy. The vibration it leaves is micrometres.
 Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
-    const Vec6 planned = interpolatedCabinTarget();
+    const Vec6& planned = snapshot_.cabinTarget;  // this cycle's, after judge-and-wait
     if (!plan_ || planned == Vec6::Zero()) return estimate;
     const Transform plan = poseToTransform(planned);
     Vec6 measured;
@@ -680,12 +681,14 @@ void Controller::cycle() {
     }
 
     // Judge and wait: the feed's clock runs only while tracking.
+    if (!sync_) snapshot_.cabinTarget.setZero();
     if (sync_) {
         MacroProgress progress;
         progress.dtS = verdict.holdFeed ? 0.0 : dt;
         progress.plannedThroughIndex = plannedThrough_;
         progress.arrivedIndex = arrivedIndex_;
         sync_->update(progress, snapshot_.sync);
+        snapshot_.cabinTarget = interpolatedCabinTarget();
         const int k = snapshot_.sync.coarseIndex;
         if (verdict.allowWinchMotion) commandDueWinchOrders(now, dt);
         if (worker_) worker_->advance(k);
@@ -716,7 +719,7 @@ void Controller::cycle() {
         }
     } else if (state == SupervisorState::Homed || state == SupervisorState::Ready) {
         // Positioning move to the home pose after homing: gentle, and smooth at both ends.
-        const Vec6 homeLegs = inverseKinematics(stewart_, homePose());
+        const Vec6& homeLegs = homeLegsM_;
         const Vec6 from = haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_;
         if (!verdict.allowLegMotion) {
             positioning_.clear();
@@ -738,7 +741,6 @@ void Controller::cycle() {
     if (!snapshot_.legsCommanded) lastLegSpeedsMPerS_.setZero();  // the legs hold still
     snapshot_.timeS = now;
     snapshot_.state = supervisor_.state();
-    snapshot_.cabinTarget = interpolatedCabinTarget();
     snapshot_.plannedThroughIndex = plannedThrough_;
     snapshot_.arrivedIndex = arrivedIndex_;
     snapshot_.commandedCoarseIndex = commandedCoarse_;

@@ -173,6 +173,7 @@ class Controller {
     devices::PoseTracker& tracker_;
     Clock& clock_;
     StewartGeometry stewart_;
+    Vec6 homeLegsM_ = Vec6::Zero();  ///< leg lengths at the home pose
     Transform baseInCabin_ = Transform::Identity();
     devices::CableUnits cableUnits_;
     devices::LegUnits legUnits_;
