@@ -39,6 +39,7 @@ Json summaryJson(const app::RunSummary& r) {
         {"outer_loop", r.outerLoop},
         {"ramp_s", r.rampS},
         {"final_state", r.finalState},
+        {"stop_reason", r.stopReason},
         {"cabin_error_mm", axes(r.cabinErrorMm)},
         {"feed_error_mm", axes(r.feedErrorMm)},
         {"feed_orientation_error_arcmin",
@@ -198,7 +199,8 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         writePlots(dir, summary, with, without);
         printJson(json);
         if (!summary.completed)
-            throw RefusedError("scenario did not complete: final state " + summary.finalState);
+            throw RefusedError("scenario did not complete: final state " + summary.finalState +
+                               ": " + summary.stopReason);
     });
 }
 

@@ -500,16 +500,29 @@ RunSummary SimSession::run() {
                               : 2.0 * controller_->plan()->nominalDurationS() + 60.0 +
                                     options_.plannerDelayMaxS * controller_->plan()->coarseCount();
     const double endS = clock_.nowS() + limitS;
+    double heldSinceS = -1.0;
     while (clock_.nowS() < endS) {
         cycleOnce();
         const SupervisorState state = controller_->supervisor().state();
         if (controller_->snapshot().pathFinished || state == SupervisorState::Fault ||
             state == SupervisorState::EStop)
             break;
+        if (state != SupervisorState::Holding) {
+            heldSinceS = -1.0;
+        } else if (heldSinceS < 0.0) {
+            heldSinceS = clock_.nowS();
+        } else if (clock_.nowS() - heldSinceS >= options_.heldRunEndS) {
+            break;
+        }
     }
     if (recorder_) recorder_->flush();
     RunSummary summary = summarise(wall());
     summary.completed = controller_->snapshot().pathFinished;
+    if (!summary.completed) {
+        summary.stopReason = controller_->supervisor().stopReason().c_str();
+        if (summary.stopReason.empty())
+            summary.stopReason = "time limit reached (" + std::to_string(limitS) + " s)";
+    }
     return summary;
 }
 

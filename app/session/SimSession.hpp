@@ -41,6 +41,9 @@ struct ScenarioOptions {
     bool realTime = false;
     /// Beyond the paper: close a slow loop from the tracker onto the cable lengths.
     bool outerLoop = false;
+    /// A machine held (a tracker condition, an operator hold) this long ends a headless run:
+    /// nobody is there to resume it.
+    double heldRunEndS = 5.0;
 };
 
 /// The control loop's own timing in real-time mode (wall clock).
@@ -72,6 +75,9 @@ struct RunSummary {
     double rampS = 0.0;      ///< the smooth start and stop the run used
     bool completed = false;  ///< the path's end was reached
     std::string finalState;
+    /// Why the run ended short of the path's end (the supervisor's stop reason); empty when
+    /// completed.
+    std::string stopReason;
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     std::array<AxisStats, 3> cabinErrorMm{};
     std::array<AxisStats, 3> feedErrorMm{};

@@ -102,6 +102,25 @@ struct PlannerConfig {
     double cabinTiltFraction = 0.35;   ///< share of the feed's tilt taken by the cabin
 };
 
+/// What the supervisor calls a fault beyond the devices' own alarms (core/runtime/SafetyLimits).
+struct SupervisionConfig {
+    /// Commanded minus measured cable length, per winch.
+    double winchFollowingErrorLimitM = 0.005;
+    /// Tracker samples farther than this from the estimator's prediction (after a run of
+    /// outliers) are never taken as the cabin's motion.
+    double trackerJumpLimitM = 0.002;
+    /// Largest acceleration of the cabin the jump test allows for over a gap in the data.
+    double cabinMaxAccelMPerS2 = 1.0;
+    /// The tracker's cabin against the cabin the winch encoders and the statics predict (the
+    /// plan at the feed's progress): the model's stated error.
+    double trackerMaxDeviationM = 0.08;
+    double trackerMaxDeviationRad = 0.1;
+    /// How fast that disagreement may change (model error along the path, wind), judged over
+    /// trackerDeviationWindowS.
+    double trackerMaxDeviationRateMPerS = 0.0005;
+    double trackerDeviationWindowS = 2.0;
+};
+
 /// Which implementation serves a device (DESIGN §4): the simulators are the default.
 enum class DeviceImplementation { Simulator, Hardware };
 
@@ -112,6 +131,9 @@ struct CableDrivesConfig {
     double followingErrorLimitPulses = 12500.0;  ///< drive alarm: shaft this far behind (5 turns)
     double overloadFactor = 1.5;                 ///< overload alarm above rated torque x this ...
     double overloadTimeS = 0.5;                  ///< ... sustained this long
+    /// The controller's watchdog: the card not answering, or answering with counters older
+    /// than this, is a fault (three 330 Hz cycles).
+    double watchdogS = 0.01;
 };
 
 /// The networked motion controller of the six legs.
@@ -125,6 +147,8 @@ struct StewartControllerConfig {
     double homingSpeedMPerS = 0.02;         ///< speed towards the retracted end switch
     std::string address = "192.168.10.20";  ///< hardware only
     int port = 5001;                        ///< hardware only
+    /// The controller's watchdog: no answer, or feedback older than this, is a fault.
+    double watchdogS = 0.01;
 };
 
 /// The laser tracker (its rate and accuracy are the tracker: section's).
@@ -133,6 +157,9 @@ struct PoseTrackerConfig {
     double latencyS = 0.004;  ///< nominal delivery latency, measurement to availability
     std::string address = "192.168.10.30";  ///< hardware only
     int port = 700;                         ///< hardware only
+    /// The controller's watchdog: no accepted measurement newer than this (the estimator
+    /// predicts through shorter gaps) holds the machine.
+    double watchdogS = 0.05;
 };
 
 struct DevicesConfig {
@@ -153,6 +180,7 @@ struct Config {
     TrackerConfig tracker;
     ReflectorConfig reflector;
     PlannerConfig planner;
+    SupervisionConfig supervision;
     DevicesConfig devices;
 
     double cableWeightNPerM() const { return cable.massPerLengthKgPerM * gravityMPerS2; }

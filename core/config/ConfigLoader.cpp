@@ -373,6 +373,22 @@ class Parser {
                      " is shorter than one update, 1 / update_rate_hz = " +
                      formatNumber(updatePeriodS) + allowed("≥ " + formatNumber(updatePeriodS)));
         }
+
+        // A watchdog shorter than two control cycles would trip on one late answer.
+        const double cycleS = 1.0 / config.tracker.rateHz;
+        const struct {
+            const char* path;
+            double value;
+        } watchdogs[] = {{"devices.cable_drives.watchdog_s", config.devices.cableDrives.watchdogS},
+                         {"devices.stewart_controller.watchdog_s", controller.watchdogS},
+                         {"devices.pose_tracker.watchdog_s", config.devices.poseTracker.watchdogS}};
+        for (const auto& w : watchdogs) {
+            if (w.value < 2.0 * cycleS) {
+                fail(lineOfField(w.path), w.path,
+                     formatNumber(w.value) + " is shorter than two control cycles, 2 / rate_hz = " +
+                         formatNumber(2.0 * cycleS) + allowed("≥ " + formatNumber(2.0 * cycleS)));
+            }
+        }
     }
 
     strict_yaml::Reader reader_;

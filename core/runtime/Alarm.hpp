@@ -35,6 +35,15 @@ enum class AlarmCode : std::uint16_t {
     TrackerFrozen,        ///< identical tracker samples for too many cycles
     LegCommandRefused,    ///< the leg command gate refused a command (not finite, limits)
     WinchCommandRefused,  ///< the winch command gate refused a command
+    DeviceNotResponding,  ///< a device did not answer for longer than its watchdog
+    DeviceInError,        ///< a device reports itself in Error (its reason in the text)
+    DeviceDataStale,      ///< a device's feedback is older than its watchdog
+    DeviceDataInvalid,    ///< a corrupt frame: time stamp or counts not finite or impossible
+    FeedbackContradicts,  ///< feedback that the commands cannot explain (jump, frozen count)
+    DeviceCommandFailed,  ///< a device refused a command while the machine moves
+    WinchArrivalTimeout,  ///< the winches did not reach a synchronised point in time
+    TrackerRejected,      ///< tracker samples rejected as physically impossible for too long
+    TrackerDisagreement,  ///< tracker's cabin against the encoder-predicted cabin: too far
 };
 
 enum class AlarmSeverity : std::uint8_t {
@@ -80,6 +89,24 @@ constexpr const char* toString(AlarmCode code) {
             return "leg_command_refused";
         case AlarmCode::WinchCommandRefused:
             return "winch_command_refused";
+        case AlarmCode::DeviceNotResponding:
+            return "device_not_responding";
+        case AlarmCode::DeviceInError:
+            return "device_in_error";
+        case AlarmCode::DeviceDataStale:
+            return "device_data_stale";
+        case AlarmCode::DeviceDataInvalid:
+            return "device_data_invalid";
+        case AlarmCode::FeedbackContradicts:
+            return "feedback_contradicts";
+        case AlarmCode::DeviceCommandFailed:
+            return "device_command_failed";
+        case AlarmCode::WinchArrivalTimeout:
+            return "winch_arrival_timeout";
+        case AlarmCode::TrackerRejected:
+            return "tracker_rejected";
+        case AlarmCode::TrackerDisagreement:
+            return "tracker_disagreement";
     }
     return "unknown";
 }

@@ -32,7 +32,34 @@ CabinEstimatorSettings CabinEstimatorSettings::fromConfig(const Config& config) 
     CabinEstimatorSettings s;
     s.positionSigmaM = config.tracker.positionAccuracyM;
     s.orientationSigmaRad = degToRad(config.tracker.orientationAccuracyArcsec / 3600.0);
+    s.staleAgeS = config.devices.poseTracker.watchdogS;
+    // The cabin hangs inside the towers' circle, between the ground and the tower tops.
+    const double radiusM = 0.5 * config.towers.circleDiameterM;
+    s.workspaceMinM = Vec3(-radiusM, -radiusM, -radiusM);
+    s.workspaceMaxM = Vec3(radiusM, radiusM, config.towers.heightM);
+    s.jumpLimitM = config.supervision.trackerJumpLimitM;
+    // The same jump at the cabin's rim (its radius as the lever arm).
+    s.jumpLimitRad = config.supervision.trackerJumpLimitM / (0.5 * config.cabin.diameterM);
+    s.maxAccelMPerS2 = config.supervision.cabinMaxAccelMPerS2;
     return s;
+}
+
+const char* toString(RejectCause cause) {
+    switch (cause) {
+        case RejectCause::None:
+            return "none";
+        case RejectCause::Outlier:
+            return "outlier";
+        case RejectCause::Jump:
+            return "farther from the predicted cabin than it can move";
+        case RejectCause::OutsideWorkspace:
+            return "outside the workspace";
+        case RejectCause::NotARotation:
+            return "orientation not a rotation";
+        case RejectCause::NotFinite:
+            return "not finite";
+    }
+    return "unknown";
 }
 
 TrackerSample TrackerSample::fromDevice(const devices::PoseSample& sample) {
@@ -53,6 +80,8 @@ const char* toString(SampleVerdict verdict) {
             return "initialised";
         case SampleVerdict::RejectedOutlier:
             return "rejected outlier";
+        case SampleVerdict::RejectedImplausible:
+            return "rejected: physically impossible";
         case SampleVerdict::IgnoredUnlocked:
             return "ignored: not locked";
         case SampleVerdict::IgnoredDuplicate:
@@ -96,7 +125,31 @@ CabinEstimator::Gains CabinEstimator::gainsFor(double dtS, bool& fadingChosen) c
     return fadingChosen ? fadingGains : expandingGains;
 }
 
+bool CabinEstimator::consistentWithPrediction(const TrackerSample& sample) {
+    CabinPrediction predicted;
+    predict(sample.timestampS, predicted);
+    const double gapS = std::min(sample.timestampS - stateTimeS_, settings_.maxHorizonS);
+    const double allowedM = settings_.jumpLimitM + 0.5 * settings_.maxAccelMPerS2 * gapS * gapS;
+    const double distanceM = (sample.pose.translation() - predicted.pose.translation()).norm();
+    const double angleRad =
+        logRotation(sample.pose.linear() * predicted.pose.linear().transpose()).norm();
+    lastRejectDistanceM_ = distanceM;
+    return distanceM <= allowedM && angleRad <= settings_.jumpLimitRad;
+}
+
+SampleVerdict CabinEstimator::reject(const TrackerSample& sample, SampleVerdict verdict,
+                                     RejectCause cause) {
+    if (rejectStreak_ == 0)
+        rejectingSinceS_ = std::isfinite(sample.timestampS) ? sample.timestampS : stateTimeS_;
+    ++rejectStreak_;
+    lastRejectCause_ = cause;
+    if (verdict == SampleVerdict::RejectedImplausible) ++stats_.rejected;
+    repeatedSamples_ = 0;
+    return verdict;
+}
+
 void CabinEstimator::initialise(const TrackerSample& sample) {
+    rejectStreak_ = 0;
     initialised_ = true;
     stateTimeS_ = sample.timestampS;
     position_ = sample.pose.translation();
@@ -134,11 +187,25 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
     }
     if (!std::isfinite(sample.timestampS) || !sample.pose.matrix().allFinite()) {
         ++stats_.ignored;
+        lastRejectDistanceM_ = 0.0;
+        reject(sample, SampleVerdict::IgnoredNonFinite, RejectCause::NotFinite);
         return SampleVerdict::IgnoredNonFinite;
     }
     if (initialised_ && !(sample.timestampS > stateTimeS_)) {
         ++stats_.ignored;
         return SampleVerdict::IgnoredOutOfOrder;
+    }
+    // Physically possible at all, whatever the filter's state.
+    const Vec3 position = sample.pose.translation();
+    if ((position.array() < settings_.workspaceMinM.array()).any() ||
+        (position.array() > settings_.workspaceMaxM.array()).any()) {
+        lastRejectDistanceM_ = position.norm();
+        return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::OutsideWorkspace);
+    }
+    const Mat3& r = sample.pose.linear();
+    if ((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-6 || r.determinant() < 0) {
+        lastRejectDistanceM_ = 0.0;
+        return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::NotARotation);
     }
 
     // Frozen output: the same pose, to the bit, under a new sequence number.
@@ -149,8 +216,15 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
     previousPose_ = sample.pose;
     havePreviousPose_ = true;
 
-    if (!initialised_ || sample.timestampS - stateTimeS_ > settings_.reinitGapS) {
-        if (initialised_) ++stats_.reinitialisations;
+    if (!initialised_) {
+        initialise(sample);
+        return SampleVerdict::Initialised;
+    }
+    if (sample.timestampS - stateTimeS_ > settings_.reinitGapS) {
+        // Back after a gap: only where the cabin can be.
+        if (!consistentWithPrediction(sample))
+            return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::Jump);
+        ++stats_.reinitialisations;
         initialise(sample);
         return SampleVerdict::Initialised;
     }
@@ -189,6 +263,9 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
         fading_ && sample.timestampS - fadingSinceS_ >= settings_.innovationAveragingS;
     if (gating && (maxAbs(rp) > k * sigmaP || maxAbs(rr) > k * sigmaR)) {
         if (stats_.consecutiveRejections >= settings_.maxConsecutiveRejections) {
+            // The cabin really is elsewhere than the filter thinks, if it can be there.
+            if (!consistentWithPrediction(sample))
+                return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::Jump);
             ++stats_.reinitialisations;
             initialise(sample);
             return SampleVerdict::Initialised;
@@ -196,10 +273,12 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
         updateInnovationRms(k * sigmaP, k * sigmaR);
         ++stats_.consecutiveRejections;
         ++stats_.rejected;
-        return SampleVerdict::RejectedOutlier;
+        lastRejectDistanceM_ = rp.norm();
+        return reject(sample, SampleVerdict::RejectedOutlier, RejectCause::Outlier);
     }
     updateInnovationRms(HUGE_VAL, HUGE_VAL);
     stats_.consecutiveRejections = 0;
+    rejectStreak_ = 0;
 
     bool fadingChosen = false;
     const Gains g = gainsFor(dt, fadingChosen);
@@ -246,6 +325,10 @@ TrackerHealth CabinEstimator::health(double nowS) const {
     h.stale = !initialised_ || !(h.ageS <= settings_.staleAgeS);
     h.repeatedSamples = repeatedSamples_;
     h.frozen = repeatedSamples_ >= settings_.frozenSamples;
+    h.consecutiveRejections = rejectStreak_;
+    h.rejectingSinceS = rejectingSinceS_;
+    h.lastRejectCause = lastRejectCause_;
+    h.lastRejectDistanceM = lastRejectDistanceM_;
     return h;
 }
 

@@ -41,9 +41,18 @@
 // largest rotation component exceeds k sigma_r, is rejected and counted; sigma is the running
 // RMS of the innovations per axis (time constant innovationAveragingS; a rejected one counts
 // as k sigma), never below the tracker's stated accuracy. After maxConsecutiveRejections
-// rejections in a row the next outlier is taken as the truth (the cabin really is there) and
-// the filter re-initialises on it. A gap longer than reinitGapS between accepted samples
-// re-initialises too.
+// rejections in a row the next outlier is taken as the truth (the cabin really is there, the
+// filter did not follow it) only if it is physically possible: within jumpLimit of the
+// prediction, plus what maxAccel can add over the gap (counted up to maxHorizonS, beyond which
+// the machine is held and the cabin stands). Otherwise it is rejected as implausible, and so
+// is every later sample that does not come back to the prediction: the filter never re-locks
+// onto data the cabin cannot have produced (a bias step, a jump of garbage); it re-acquires
+// only on samples consistent with where it was. A gap longer than reinitGapS between accepted
+// samples re-initialises on the first sample that passes the same test.
+// Plausibility. Whatever the filter's state, a sample outside the workspace box (the towers'
+// footprint, ground to tower tops) or whose orientation is not a rotation is rejected as
+// implausible; so is a locked sample with a NaN in it (counted as a rejection: the tracker
+// claims a measurement it does not have).
 // Health. stale: the newest accepted measurement is older than staleAgeS at `now` (or none
 // yet); frozen: frozenSamples or more consecutive samples with new sequence numbers but the
 // pose identical to the bit (a live tracker with 5 µm noise never repeats itself). The
@@ -74,8 +83,17 @@ struct CabinEstimatorSettings {
     double maxHorizonS = 0.05;  ///< predictions further ahead than this are held there
     double staleAgeS = 0.05;
     int frozenSamples = 10;
+    /// Physically possible cabin positions (global frame).
+    Vec3 workspaceMinM = Vec3::Constant(-1e4);
+    Vec3 workspaceMaxM = Vec3::Constant(1e4);
+    /// A sample is taken as the cabin's motion after a run of outliers or a gap only within
+    /// this of the prediction (plus maxAccel over the gap, see above).
+    double jumpLimitM = 0.002;
+    double jumpLimitRad = 0.005;
+    double maxAccelMPerS2 = 1.0;
 
-    /// Tracker accuracy from the configuration, everything else at the defaults.
+    /// Tracker accuracy, the watchdog (staleAgeS), the workspace box and the plausibility
+    /// limits from the configuration, everything else at the defaults.
     static CabinEstimatorSettings fromConfig(const Config& config);
 };
 
@@ -93,6 +111,7 @@ enum class SampleVerdict : std::uint8_t {
     Accepted,
     Initialised,  ///< first sample, or a re-initialisation (gap, persistent outliers)
     RejectedOutlier,
+    RejectedImplausible,  ///< outside the workspace, not a rotation, or an impossible jump
     IgnoredUnlocked,    ///< no measurement in it (lock flag false)
     IgnoredDuplicate,   ///< same sequence number as the newest seen: no news
     IgnoredOutOfOrder,  ///< older sequence number or timestamp than the newest accepted
@@ -108,6 +127,17 @@ struct CabinPrediction {
     bool horizonClamped = false;  ///< the request was beyond maxHorizonS
 };
 
+/// Why the newest rejected sample was rejected.
+enum class RejectCause : std::uint8_t {
+    None,
+    Outlier,           ///< beyond k sigma of the innovations (still within what is possible)
+    Jump,              ///< farther from the prediction than the cabin can move
+    OutsideWorkspace,  ///< a position the cabin cannot reach
+    NotARotation,      ///< orientation matrix not orthonormal
+    NotFinite,         ///< NaN or infinity in a sample that claims lock
+};
+const char* toString(RejectCause cause);
+
 struct TrackerHealth {
     bool hasData = false;  ///< a sample has been accepted since construction or reset()
     bool locked = false;   ///< the newest sample seen had lock
@@ -115,6 +145,10 @@ struct TrackerHealth {
     bool frozen = false;
     double ageS = HUGE_VAL;   ///< now - newest accepted measurement; +infinity without data
     int repeatedSamples = 0;  ///< consecutive identical samples (0: the newest differed)
+    int consecutiveRejections = 0;
+    double rejectingSinceS = 0.0;  ///< measurement time of the streak's first rejected sample
+    RejectCause lastRejectCause = RejectCause::None;
+    double lastRejectDistanceM = 0.0;  ///< position distance from the prediction (or origin)
 };
 
 struct CabinEstimatorStats {
@@ -163,6 +197,12 @@ class CabinEstimator {
     Mat3 rotation_ = Mat3::Identity();
     Vec3 angularVelocity_ = Vec3::Zero();
     Vec3 angularAcceleration_ = Vec3::Zero();
+    /// A sample within the plausibility limits of the prediction at its time (after a gap
+    /// or a run of outliers); fills lastRejectDistanceM_ either way.
+    bool consistentWithPrediction(const TrackerSample& sample);
+    /// Counts a rejection of `cause` (the streak, its start, the cause).
+    SampleVerdict reject(const TrackerSample& sample, SampleVerdict verdict, RejectCause cause);
+
     std::uint64_t samplesSinceInit_ = 0;     ///< the n of the expanding-memory gains
     bool fading_ = false;                    ///< switched to the fading-memory gains
     double fadingSinceS_ = 0.0;              ///< when it switched
@@ -176,6 +216,10 @@ class CabinEstimator {
     bool havePreviousPose_ = false;
     Transform previousPose_ = Transform::Identity();
     int repeatedSamples_ = 0;
+    int rejectStreak_ = 0;  ///< every kind of rejection in a row (stats_ counts outliers)
+    double rejectingSinceS_ = 0.0;
+    RejectCause lastRejectCause_ = RejectCause::None;
+    double lastRejectDistanceM_ = 0.0;
 };
 
 }  // namespace m3

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "core/feed/FeedOrientation.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 
@@ -56,6 +58,8 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
       legUnits_(config.stewart),
       supervisor_(SafetyLimits::fromConfig(config)),
       estimator_(CabinEstimatorSettings::fromConfig(config)),
+      monitor_(DeviceMonitorSettings::fromConfig(config, supervisor_.limits())),
+      consistency_(supervisor_.limits()),
       quantisers_(makeQuantisers(cableUnits_)) {
     baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
     lastCycleS_ = clock.nowS();
@@ -84,12 +88,17 @@ void Controller::stopWinches() {
     // The card discards what it still holds: those pulses are owed to the plan and go out
     // again when the winches may move (commandOwedPulses), so no length is lost by a hold.
     devices::CableDrivesFeedback before;
-    const bool known = drives_.read(before).ok();
+    const bool known = drives_.read(before).ok() && std::isfinite(before.timestampS);
     drives_.stop();
+    monitor_.drivesStopped();
     if (known) {
         for (int i = 0; i < kCableCount; ++i) {
-            owedPulses_[i] += before.pendingPulses[i];
-            issuedPulses_[i] -= before.pendingPulses[i];
+            // Only counts the card can hold (a corrupt frame is no count).
+            const std::int64_t pending =
+                std::clamp<std::int64_t>(before.pendingPulses[i], -(std::int64_t{1} << 32),
+                                         std::int64_t{1} << 32);
+            owedPulses_[i] += pending;
+            issuedPulses_[i] -= pending;
         }
     }
     partRatePulsesPerS_.fill(0.0);  // nothing pending any more
@@ -125,6 +134,9 @@ CommandResult Controller::command(OperatorCommand command) {
             sync_.reset();
             const devices::Result legsHome = legs_.home();
             const devices::Result drivesHome = drives_.home();
+            monitor_.rebaseDrives();  // the encoders count from here now
+            estimator_.reset();       // re-acquire the cabin from scratch
+            consistency_.reset();
             if (!legsHome.ok()) refuse(formatted("home: %s", legsHome.reason.c_str()));
             if (!drivesHome.ok()) refuse(formatted("home: %s", drivesHome.reason.c_str()));
             homingRequested_ = true;
@@ -155,6 +167,9 @@ CommandResult Controller::command(OperatorCommand command) {
             sync_.reset();
             plan_.reset();
             preadjusting_ = false;
+            // A tracker held off by implausible data is taken afresh: the operator's decision.
+            estimator_.reset();
+            consistency_.reset();
             break;
         case OperatorCommand::Reset: {
             devices::Device* devices[] = {&drives_, &legs_, &tracker_};
@@ -218,16 +233,32 @@ const CoarsePlan* Controller::planAt(int index) const {
 
 void Controller::readDevices(double nowS) {
     devices::PoseSample sample;
-    if (tracker_.latest(sample).ok() &&
-        (!haveTrackerSample_ || sample.sequence != lastTrackerSequence_)) {
+    const devices::Result latest = tracker_.latest(sample);
+    monitor_.checkTracker(latest, tracker_.status(), nowS);
+    if (latest.ok() && (!haveTrackerSample_ || sample.sequence != lastTrackerSequence_)) {
         haveTrackerSample_ = true;
         lastTrackerSequence_ = sample.sequence;
         trackerSample_ = sample;
-        if (sample.lock == devices::TrackerLock::Locked)
-            estimator_.update(TrackerSample::fromDevice(sample));
+        estimator_.update(TrackerSample::fromDevice(sample));  // it judges lock and values
     }
-    drives_.read(drivesFeedback_);
-    if (legs_.read(legsFeedback_).ok()) {
+
+    // Feedback is used only once the monitor has passed it: never arithmetic on a corrupt
+    // frame; the last good feedback stands in until the supervisor stops the machine.
+    devices::CableDrivesFeedback drives;
+    const devices::Result drivesRead = drives_.read(drives);
+    if (monitor_.checkDrives(drivesRead, drives, drives_.status(), orderedSinceRead_, nowS))
+        drivesFeedback_ = drives;
+    orderedSinceRead_.fill(0);
+
+    devices::StewartFeedback legs;
+    const devices::Result legsRead = legs_.read(legs);
+    if (legsRead.ok() && legs.homing != previousHoming_) monitor_.rebaseLegs();  // a new zero
+    std::array<std::int64_t, kLegCount> commandedCounts{};
+    for (int i = 0; i < kLegCount; ++i)
+        commandedCounts[i] = legUnits_.countsFromLength(lastLegTargetsM_[i]);
+    if (monitor_.checkLegs(legsRead, legs, legs_.status(), commandedCounts,
+                           legsCommandedLastCycle_ && haveLegTargets_, nowS)) {
+        legsFeedback_ = legs;
         const double dt = nowS - lastCycleS_;
         for (int i = 0; i < kLegCount; ++i)
             measuredLegsM_[i] = legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[i]);
@@ -272,9 +303,16 @@ void Controller::updateArrival() {
         targetPulses_[static_cast<std::size_t>(commandedCoarse_) % targetPulses_.size()];
     const double tolPulses = cableUnits_.pulsesFromMetres(options_.winchArrivalToleranceM);
     bool arrived = true;
-    for (int i = 0; i < kCableCount; ++i)
-        if (std::abs(static_cast<double>(drivesFeedback_.encoderCounts[i] - target[i])) > tolPulses)
-            arrived = false;
+    arrivalGapM_ = 0.0;
+    for (int i = 0; i < kCableCount; ++i) {
+        const double gapPulses =
+            std::abs(static_cast<double>(drivesFeedback_.encoderCounts[i] - target[i]));
+        if (gapPulses > tolPulses) arrived = false;
+        if (cableUnits_.metresFromPulses(gapPulses) > arrivalGapM_) {
+            arrivalGapM_ = cableUnits_.metresFromPulses(gapPulses);
+            arrivalGapWinch_ = i;
+        }
+    }
     if (arrived) arrivedIndex_ = std::max(arrivedIndex_, commandedCoarse_);
 }
 
@@ -358,12 +396,14 @@ bool Controller::sendWinchOrder(const std::array<std::int64_t, kCableCount>& pul
         return false;
     }
     const devices::Result r = drives_.command(order);
+    monitor_.noteDrivesCommand(r, nowS);
     if (!r.ok()) {
         refuse(formatted("winch command: %s", r.reason.c_str()));
         return false;
     }
     for (int i = 0; i < kCableCount; ++i) {
         issuedPulses_[i] += pulses[i];
+        orderedSinceRead_[i] += pulses[i];
         if (pulses[i] != 0) partRatePulsesPerS_[i] = rates[i];  // 0 pulses: the card keeps on
     }
     snapshot_.winchOrder = order;
@@ -563,6 +603,63 @@ void Controller::beginPreadjust(double nowS) {
     }
 }
 
+void Controller::superviseTracker(double nowS, const TrackerHealth& health, SafetyInputs& in) {
+    const SafetyLimits& limits = supervisor_.limits();
+    if (health.consecutiveRejections > 0 && nowS - health.rejectingSinceS > limits.trackerMaxAgeS) {
+        SafetyText text;
+        text.format("tracker samples rejected for %.3f s (%d in a row): %s, %.1f mm", 
+                    nowS - health.rejectingSinceS, health.consecutiveRejections,
+                    toString(health.lastRejectCause), 1e3 * health.lastRejectDistanceM);
+        in.report(AlarmCode::TrackerRejected, 0, text);
+    }
+    // Against the encoder-predicted cabin: the plan at the feed's progress, while one is loaded
+    // and the estimator has the cabin.
+    CabinPrediction measured;
+    if (!plan_ || snapshot_.cabinTarget == Vec6::Zero() || !health.hasData ||
+        !estimator_.predict(nowS, measured)) {
+        consistency_.reset();
+        return;
+    }
+    Transform predicted = poseToTransform(snapshot_.cabinTarget);
+    const CoarsePlan* here = planAt(std::max(0, snapshot_.sync.coarseIndex));
+    if (options_.outerLoop && here != nullptr) {
+        // The outer loop's corrections moved the cabin off the plan on purpose.
+        Eigen::Matrix<double, kCableCount, 1> corrections;
+        for (int i = 0; i < kCableCount; ++i) corrections[i] = outerCorrectionM_[i];
+        const Vec6 moved = here->lengthJacobian.partialPivLu().solve(corrections);
+        if (moved.allFinite()) {
+            predicted.translation() += moved.head<3>();
+            const Vec3 r = moved.tail<3>();
+            if (r.norm() > 0.0)
+                predicted.linear() =
+                    Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix() *
+                    predicted.linear();
+        }
+    }
+    consistency_.update(measured.pose, predicted, nowS, in);
+}
+
+void Controller::superviseArrival(SafetyInputs& in) {
+    if (!sync_ || !plan_ || !snapshot_.sync.waiting ||
+        snapshot_.sync.waitCause != WaitCause::WinchesNotArrived)
+        return;
+    // The winches had the step's whole order before the feed reached its end; what they may
+    // still need is settling (a fraction of the step) and the gap at the shafts' full speed.
+    const int k = std::max(1, snapshot_.sync.coarseIndex);
+    const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(k)) -
+                         sync_->motionTimeAt(plan_->fineIndexOfCoarse(k - 1));
+    const double maxSpeedMPerS =
+        cableUnits_.metresFromPulses(supervisor_.limits().winchMaxPulseHz);
+    const double boundS = 0.5 * stepS + 0.25 + arrivalGapM_ / maxSpeedMPerS;
+    if (snapshot_.sync.currentWaitS <= boundS) return;
+    SafetyText text;
+    text.format(
+        "winches not at synchronised point %d after %.2f s (bound %.2f s: half the %.2f s step, "
+        "0.25 s to settle, the gap at full speed): winch %d is %.1f mm away",
+        k, snapshot_.sync.currentWaitS, boundS, stepS, arrivalGapWinch_ + 1, 1e3 * arrivalGapM_);
+    in.report(AlarmCode::WinchArrivalTimeout, arrivalGapWinch_ + 1, text);
+}
+
 Vec6 Controller::interpolatedCabinTarget() const {
     if (!plan_ || !sync_) return Vec6::Zero();
     const double coarseProgress = snapshot_.sync.fineProgress / plan_->finePerStep();
@@ -605,6 +702,7 @@ void Controller::streamLegs(const Vec6& requestedM, double nowS) {
         setpoints.axes[i].velocityCountsPerS = velocity * legUnits_.countsPerMetre();
     }
     const devices::Result r = legs_.stream(setpoints);
+    monitor_.noteLegsCommand(r, nowS);
     if (!r.ok()) {
         refuse(formatted("leg stream: %s", r.reason.c_str()));
         return;
@@ -642,8 +740,15 @@ void Controller::cycle() {
 
     // Safety inputs.
     SafetyInputs in;
+    monitor_.reportInto(in);
     const TrackerHealth health = estimator_.health(now);
-    in.trackerLocked = health.locked;
+    superviseTracker(now, health, in);
+    superviseArrival(in);
+    in.trackerAcquired = health.hasData;
+    // A lock lost, or samples lost, for less than the watchdog are ridden through on the
+    // estimator's prediction.
+    in.trackerLocked =
+        health.locked || (health.hasData && health.ageS <= supervisor_.limits().trackerMaxAgeS);
     in.trackerAgeS = health.ageS;
     in.trackerRepeatedSamples = health.repeatedSamples;
     CabinPrediction now_;
@@ -739,6 +844,7 @@ void Controller::cycle() {
     }
 
     if (!snapshot_.legsCommanded) lastLegSpeedsMPerS_.setZero();  // the legs hold still
+    legsCommandedLastCycle_ = snapshot_.legsCommanded;
     snapshot_.timeS = now;
     snapshot_.state = supervisor_.state();
     snapshot_.plannedThroughIndex = plannedThrough_;

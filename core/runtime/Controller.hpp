@@ -27,10 +27,12 @@
 #include "core/preadjust/PreadjustProfile.hpp"
 #include "core/runtime/CabinEstimator.hpp"
 #include "core/runtime/Clock.hpp"
+#include "core/runtime/DeviceMonitor.hpp"
 #include "core/runtime/JudgeAndWait.hpp"
 #include "core/runtime/MacroPlanWorker.hpp"
 #include "core/runtime/PositioningMove.hpp"
 #include "core/runtime/Supervisor.hpp"
+#include "core/runtime/TrackerConsistency.hpp"
 #include "core/stewart/StewartGeometry.hpp"
 #include "core/trajectory/ViaPointPlan.hpp"
 
@@ -130,6 +132,10 @@ class Controller {
 
   private:
     void readDevices(double nowS);
+    /// The tracker's health, its agreement with the encoder-predicted cabin, and the winches'
+    /// arrival at the synchronised point the feed waits at, as safety inputs.
+    void superviseTracker(double nowS, const TrackerHealth& health, SafetyInputs& in);
+    void superviseArrival(SafetyInputs& in);
     /// The winches stop where they are (the card discards what is pending).
     void stopWinches();
     void takePlans();
@@ -179,6 +185,8 @@ class Controller {
     devices::LegUnits legUnits_;
     Supervisor supervisor_;
     CabinEstimator estimator_;
+    DeviceMonitor monitor_;
+    TrackerConsistency consistency_;
     ControllerOptions options_;
 
     std::unique_ptr<ViaPointPlan> plan_;
@@ -207,8 +215,14 @@ class Controller {
     /// Signed pulse rate each channel's last order was scheduled at (0 after a stop).
     std::array<double, kCableCount> partRatePulsesPerS_{};
     int arrivedIndex_ = -1;
+    /// Farthest any winch is from the point the feed waits for (m), and which (0-based).
+    double arrivalGapM_ = 0.0;
+    int arrivalGapWinch_ = 0;
+    /// Pulses ordered per channel since the cable drives were last read (DeviceMonitor).
+    std::array<std::int64_t, kCableCount> orderedSinceRead_{};
+    bool legsCommandedLastCycle_ = false;
 
-    // Latest device data.
+    // Latest device data (the last that passed the monitor's checks).
     devices::PoseSample trackerSample_;
     std::uint64_t lastTrackerSequence_ = 0;
     bool haveTrackerSample_ = false;

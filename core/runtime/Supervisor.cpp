@@ -1,5 +1,6 @@
 #include "core/runtime/Supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -24,7 +25,8 @@ bool moving(SupervisorState s) {
 
 bool isTrackerCode(AlarmCode code) {
     return code == AlarmCode::TrackerLost || code == AlarmCode::TrackerStale ||
-           code == AlarmCode::TrackerFrozen;
+           code == AlarmCode::TrackerFrozen || code == AlarmCode::TrackerRejected ||
+           code == AlarmCode::TrackerDisagreement;
 }
 
 int slotOf(AlarmCode code) {
@@ -34,12 +36,16 @@ int slotOf(AlarmCode code) {
 // Conditions in the order they are reported when several are active at once: the most
 // fundamental first.
 constexpr AlarmCode kConditionOrder[] = {
-    AlarmCode::EStopInput,          AlarmCode::NonFiniteInput,    AlarmCode::WinchDriveFault,
-    AlarmCode::LegDriveFault,       AlarmCode::TensionLow,        AlarmCode::TensionHigh,
-    AlarmCode::LegStroke,           AlarmCode::LegSpeed,          AlarmCode::LegAccel,
-    AlarmCode::WinchFollowingError, AlarmCode::LegFollowingError, AlarmCode::TrackerLost,
+    AlarmCode::EStopInput,          AlarmCode::NonFiniteInput,      AlarmCode::WinchDriveFault,
+    AlarmCode::LegDriveFault,       AlarmCode::DeviceNotResponding, AlarmCode::DeviceDataInvalid,
+    AlarmCode::DeviceDataStale,     AlarmCode::DeviceInError,       AlarmCode::FeedbackContradicts,
+    AlarmCode::DeviceCommandFailed, AlarmCode::WinchArrivalTimeout, AlarmCode::TensionLow,
+    AlarmCode::TensionHigh,         AlarmCode::LegStroke,           AlarmCode::LegSpeed,
+    AlarmCode::LegAccel,            AlarmCode::WinchFollowingError, AlarmCode::LegFollowingError,
+    AlarmCode::TrackerRejected,     AlarmCode::TrackerDisagreement, AlarmCode::TrackerLost,
     AlarmCode::TrackerStale,        AlarmCode::TrackerFrozen,
 };
+static_assert(static_cast<int>(AlarmCode::TrackerDisagreement) < 32, "condition slots");
 
 // "drive alarm, overload" from the fault bits of one channel.
 void describeWinchFaults(std::uint32_t bits, SafetyText& out) {
@@ -327,15 +333,29 @@ CommandResult Supervisor::notify(SupervisorEvent event, double /*timeS*/) {
 // ---------------------------------------------------------------------------------------------
 // Conditions
 
-void Supervisor::setCondition(AlarmCode code, int axis, const SafetyText& text) {
+void Supervisor::setCondition(AlarmCode code, int axis, const SafetyText& text, bool quiet) {
     Condition& c = conditions_[slotOf(code)];
-    if (c.axisMask == 0) c.text = text;
+    if (c.axisMask == 0) {
+        c.text = text;
+        c.quiet = quiet;
+    } else if (!quiet) {
+        c.quiet = false;
+    }
     c.axisMask = static_cast<std::uint8_t>(c.axisMask | (1u << axis));
 }
 
 void Supervisor::evaluate(const SafetyInputs& in) {
-    for (Condition& c : conditions_) c.axisMask = 0;
+    for (Condition& c : conditions_) {
+        c.axisMask = 0;
+        c.quiet = false;
+    }
     SafetyText& t = scratch_;
+
+    // What the runtime found in the devices' answers.
+    for (int k = 0; k < std::min(in.reportedCount, SafetyInputs::kMaxReported); ++k) {
+        const ReportedCondition& r = in.reported[static_cast<std::size_t>(k)];
+        setCondition(r.code, std::clamp(r.axis, 0, 7), r.text);
+    }
 
     if (in.eStopPressed) {
         t.assign("e-stop input pressed");
@@ -441,11 +461,16 @@ void Supervisor::evaluate(const SafetyInputs& in) {
     }
 
     // Tracker.
-    if (!in.trackerLocked) {
+    if (!in.trackerAcquired) {
+        t.assign("tracker not acquired yet (no sample taken)");
+        setCondition(AlarmCode::TrackerStale, 0, t, true);
+    } else if (!in.trackerLocked) {
         t.assign("tracker lock lost");
         setCondition(AlarmCode::TrackerLost, 0, t);
     }
-    if (in.trackerAgeS == HUGE_VAL) {
+    if (!in.trackerAcquired) {
+        // Reported above.
+    } else if (in.trackerAgeS == HUGE_VAL) {
         t.assign("tracker data stale (no sample yet)");
         setCondition(AlarmCode::TrackerStale, 0, t);
     } else if (in.trackerAgeS > limits_.trackerMaxAgeS) {
@@ -485,7 +510,7 @@ void Supervisor::raiseNewConditions(double timeS, SupervisorState stateAtCheck) 
         const int slot = slotOf(code);
         const Condition& c = conditions_[slot];
         const std::uint8_t fresh = static_cast<std::uint8_t>(c.axisMask & ~previousMasks_[slot]);
-        if (fresh == 0) continue;
+        if (fresh == 0 || c.quiet) continue;
         AlarmSeverity severity = AlarmSeverity::Warning;
         if (isTrackerCode(code)) {
             if (state_ == SupervisorState::Holding) severity = AlarmSeverity::Hold;
@@ -557,13 +582,16 @@ void Supervisor::check(const SafetyInputs& in, double timeS, SafetyVerdict& out)
                 const AlarmCode code = tracker->code;
                 const bool isNew = (tracker->axisMask & ~previousMasks_[slotOf(code)]) != 0;
                 enterHolding(*tracker);
-                if (!isNew)
+                if (!isNew || tracker->quiet)
                     alarms_.raise(timeS, code, AlarmSeverity::Hold, 0, tracker->text.view());
             }
         }
     }
     raiseNewConditions(timeS, stateAtCheck);
-    for (int s = 0; s < kConditionSlots; ++s) previousMasks_[s] = conditions_[s].axisMask;
+    // A quiet condition is not remembered as raised: when it turns into a real one (a tracker
+    // that was acquired and then goes stale), that one is news.
+    for (int s = 0; s < kConditionSlots; ++s)
+        previousMasks_[s] = conditions_[s].quiet ? std::uint8_t{0} : conditions_[s].axisMask;
 
     trackerGood_ = !conditionActive(AlarmCode::TrackerLost) &&
                    !conditionActive(AlarmCode::TrackerStale) &&

@@ -92,12 +92,25 @@ enum class SupervisorEvent : std::uint8_t {
 };
 const char* toString(SupervisorEvent event);
 
+/// A condition the runtime found in the devices' answers (a watchdog, corrupt or contradicting
+/// feedback, a refused command, the tracker against the encoders), for the supervisor to act
+/// on like its own.
+struct ReportedCondition {
+    AlarmCode code = AlarmCode::DeviceNotResponding;
+    int axis = 0;  ///< winch or leg from 1; 0: the whole device
+    SafetyText text;
+};
+
 /// What the supervisor looks at every cycle. Every number must be finite (a NaN anywhere is a
 /// fault), except trackerAgeS, which is +infinity while no tracker sample has ever arrived.
 struct SafetyInputs {
     bool eStopPressed = false;  ///< hardware e-stop chain open
 
     // Tracker, as the cabin estimator sees it (CabinEstimator::health).
+    /// A sample has been taken since start-up (or since the estimator was last told to
+    /// re-acquire). Until then the tracker is "not acquired yet": that blocks enable and start
+    /// with its reason but raises no alarm (a lock never acquired is not a lock lost).
+    bool trackerAcquired = true;
     bool trackerLocked = false;
     double trackerAgeS = 0.0;        ///< now minus the newest accepted measurement's time
     int trackerRepeatedSamples = 0;  ///< consecutive identical samples
@@ -114,6 +127,15 @@ struct SafetyInputs {
     Vec6 legAccelsMPerS2 = Vec6::Zero();                  ///< measured (filtered)
     Vec6 legFollowingErrorM = Vec6::Zero();               ///< commanded - measured length
     std::array<std::uint32_t, kLegCount> legFaultBits{};  ///< devices::axis_fault bits
+
+    static constexpr int kMaxReported = 12;
+    std::array<ReportedCondition, kMaxReported> reported{};
+    int reportedCount = 0;
+    /// Adds a condition (the first kMaxReported of a cycle are kept).
+    void report(AlarmCode code, int axis, const SafetyText& text) {
+        if (reportedCount >= kMaxReported) return;
+        reported[static_cast<std::size_t>(reportedCount++)] = {code, axis, text};
+    }
 };
 
 /// What the actuators may do this cycle.
@@ -197,12 +219,13 @@ class Supervisor {
     struct Condition {
         AlarmCode code = AlarmCode::NonFiniteInput;
         std::uint8_t axisMask = 0;  ///< bit 0: not axis-specific; bit i: axis i (1-based)
+        bool quiet = false;         ///< blocks enable and start, raises no alarm
         SafetyText text;            ///< for the first axis that shows it
     };
     static constexpr int kConditionSlots = 32;
 
     void evaluate(const SafetyInputs& in);
-    void setCondition(AlarmCode code, int axis, const SafetyText& text);
+    void setCondition(AlarmCode code, int axis, const SafetyText& text, bool quiet = false);
     const Condition* firstActive(bool includeTracker) const;
     void raiseNewConditions(double timeS, SupervisorState stateAtCheck);
     void enter(SupervisorState next);

@@ -127,6 +127,20 @@ planner:
   max_condition_number: 1.0e4
   cabin_tilt_fraction: 0.35  # FAST's published split (14 deg of 40), as in fast50m.yaml
 
+# Optional section: the supervisor's thresholds (see fast50m.yaml for the meaning of each).
+supervision:
+  winch_following_error_limit_m: 0.02  # estimate: the 50 m model's 5 mm, scaled for 1 mm tracking
+  # estimate: 10 x the tracker's 1 mm accuracy, so that its noise never looks like a jump.
+  tracker_jump_limit_m: 0.01
+  cabin_max_accel_m_per_s2: 0.5     # estimate: a 30 t cabin on 600 m of cable
+  # estimate: the full-scale cable robot places the cabin to a few decimetres; the platform
+  # takes out the rest.
+  tracker_max_deviation_m: 0.5
+  tracker_max_deviation_rad: 0.1
+  # estimate: 10 x the 50 m model's allowance, for 10 x the size.
+  tracker_max_deviation_rate_m_per_s: 0.005
+  tracker_deviation_window_s: 5.0
+
 # Optional section: the devices (see fast50m.yaml for the meaning of each key).
 devices:
   cable_drives:

@@ -141,6 +141,27 @@ planner:
   # 40 deg zenith needs tensions below T_min at some azimuths).
   cabin_tilt_fraction: 0.35
 
+# Optional section: what the supervisor calls a fault beyond the devices' own alarms
+# (core/runtime/SafetyLimits, DeviceMonitor, TrackerConsistency). Defaults of Config.hpp.
+supervision:
+  # estimate: fault-free runs on the simulated plant keep commanded minus measured cable length
+  # below about 0.3 mm (servo lag at cruise); 5 mm is far beyond that and well inside the
+  # drive's own 105 mm alarm, so a lying encoder (10 mm bias) or a winch that stops is seen.
+  winch_following_error_limit_m: 0.005
+  # estimate: after a run of outliers, a tracker sample is taken as the cabin's real motion only
+  # within 2 mm of the prediction (400 x the tracker's 5 µm): larger steps are never followed,
+  # and a smaller one costs the feed at most that, inside the 5 mm a single fault may cost.
+  tracker_jump_limit_m: 0.002
+  cabin_max_accel_m_per_s2: 1.0   # estimate: the cabin's vibration peaks far below (µm at Hz)
+  # estimate: the paper's cabin erred by up to 5 cm from its plan (Fig. 6); the simulated
+  # plant's own differences give 3-25 mm and 2.4 deg of twist. Bounds with margin over both.
+  tracker_max_deviation_m: 0.08
+  tracker_max_deviation_rad: 0.1
+  # estimate: that deviation changes with the cabin's place on the path, 5 cm over the
+  # 1257 s arc (0.04 mm/s), and with the wind; 0.5 mm/s over 2 s is 12x the former.
+  tracker_max_deviation_rate_m_per_s: 0.0005
+  tracker_deviation_window_s: 2.0
+
 # Optional section: which implementation serves each device (simulator or hardware; the
 # simulators are the default) and the devices' own parameters. Defaults of Config.hpp.
 devices:
@@ -153,6 +174,7 @@ devices:
     following_error_limit_pulses: 12500
     overload_factor: 1.5     # estimate: alarm above 1.5 x 23.8 N·m (10.7 kN of cable) ...
     overload_time_s: 0.5     # estimate: ... sustained for 0.5 s
+    watchdog_s: 0.01         # estimate: three 330 Hz cycles without an answer or fresh counts
   stewart_controller:        # MEI/SynqNet network motion controller (paper)
     implementation: simulator
     update_rate_hz: 1000.0            # estimate: paper: "update rate user programmable"
@@ -161,11 +183,15 @@ devices:
     overload_time_s: 0.1              # estimate: ... sustained for 0.1 s
     stream_timeout_s: 0.05            # estimate: 50 missed updates: hold and flag
     homing_speed_m_per_s: 0.02        # estimate: slow approach to the retracted end switch
+    watchdog_s: 0.01                  # estimate: three 330 Hz cycles, as the cable drives
     address: "192.168.10.20"          # hardware only: placeholder
     port: 5001                        # hardware only: placeholder
   pose_tracker:              # API Tracker3 with 6-DOF target (paper); rate, accuracy: tracker:
     implementation: simulator
     latency_s: 0.004                  # estimate: "far smaller than 240 ms but not zero" (DESIGN)
+    # estimate: 16 samples; shorter gaps (lost samples, a lock lost for a moment) are ridden
+    # through on the estimator's prediction, longer ones hold the machine.
+    watchdog_s: 0.05
     address: "192.168.10.30"          # hardware only: placeholder
     port: 700                         # hardware only: placeholder
   # Optional: faults the simulators inject (drivers/sim/FaultInjection.hpp), e.g.
