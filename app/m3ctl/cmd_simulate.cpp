@@ -53,6 +53,8 @@ Json summaryJson(const app::RunSummary& r) {
         {"cabin_peak_to_peak_first_20s_mm", r.cabinPeakToPeakFirst20sMm},
         {"feed_peak_initial_mm", r.feedPeakInitialMm},
         {"feed_peak_steady_mm", r.feedPeakSteadyMm},
+        {"tracker_deviation_max_mm", r.trackerDeviationMaxMm},
+        {"tracker_deviation_change_max_mm", r.trackerDeviationChangeMaxMm},
         {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
         {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
         {"alarms", r.alarms},

@@ -263,6 +263,17 @@ bool SimSession::loadScenarioPath(std::string& reason) {
     return false;
 }
 
+Transform SimSession::trueFeed(const sim::PlantSnapshot& truth) const {
+    Transform base = Transform::Identity();
+    base.translation() = config_.stewart.baseOriginInCabinM;
+    return poseToTransform(truth.cabinPose) * base * poseToTransform(truth.platformPose);
+}
+
+Vec3 SimSession::trueFeedErrorM() const {
+    return trueFeed(plant_->snapshot()).translation() -
+           controller_->snapshot().desiredFeed.positionM;
+}
+
 void SimSession::collect() {
     const ControllerSnapshot& s = controller_->snapshot();
     const double now = clock_.nowS();
@@ -341,13 +352,12 @@ void SimSession::collect() {
     if (started && startS_ < 0.0) startS_ = now;
     if (!started) return;
     loopUs_.push_back(s.loopUs);
+    trackerDeviationMax_ = std::max(trackerDeviationMax_, s.trackerDeviationM);
+    trackerDeviationChangeMax_ = std::max(trackerDeviationChangeMax_, s.trackerDeviationChangeM);
 
     // True errors against the simulated world.
     const sim::PlantSnapshot truth = plant_->snapshot();
-    const Transform cabinTrue = poseToTransform(truth.cabinPose);
-    Transform base = Transform::Identity();
-    base.translation() = config_.stewart.baseOriginInCabinM;
-    const Transform feedTrue = cabinTrue * base * poseToTransform(truth.platformPose);
+    const Transform feedTrue = trueFeed(truth);
     const Vec3 cabinError = truth.cabinPose.head<3>() - s.cabinTarget.head<3>();
     const Vec3 feedError = feedTrue.translation() - s.desiredFeed.positionM;
     const double orientationError =
@@ -457,6 +467,8 @@ RunSummary SimSession::summarise(double wallS) {
             std::max(r.cabinPeakToPeakFirst20sMm, 1e3 * (cabinMax20_[a] - cabinMin20_[a]));
     r.feedPeakInitialMm = 1e3 * feedPeakInitial_;
     r.feedPeakSteadyMm = 1e3 * feedPeakSteady_;
+    r.trackerDeviationMaxMm = 1e3 * trackerDeviationMax_;
+    r.trackerDeviationChangeMaxMm = 1e3 * trackerDeviationChangeMax_;
     r.preadjustFrom = controller_->preadjustFrom();
     r.preadjustTo = controller_->preadjustTo();
     r.series = series_;

@@ -95,6 +95,10 @@ struct RunSummary {
     /// Peak feed error (worst axis) in the first 20 s after start, and after it.
     double feedPeakInitialMm = 0.0;
     double feedPeakSteadyMm = 0.0;
+    /// The tracker's cabin against the encoder-predicted one while moving (preadjusting,
+    /// tracking, holding): the largest deviation, and its largest change within the window.
+    double trackerDeviationMaxMm = 0.0;
+    double trackerDeviationChangeMaxMm = 0.0;
     Vec6 preadjustFrom = Vec6::Zero();
     Vec6 preadjustTo = Vec6::Zero();
     RunSeries series;
@@ -128,6 +132,8 @@ class SimSession {
     double timeS() const { return clock_.nowS(); }
     /// Alarms raised so far (texts).
     const std::vector<std::string>& alarms() const { return alarms_; }
+    /// The plant's true feed position minus the controller's desired feed now (m, global).
+    Vec3 trueFeedErrorM() const;
 
   private:
     void cycleOnce();
@@ -135,6 +141,8 @@ class SimSession {
     /// settleS (false after a minute).
     bool settleAtHome(SupervisorState state, double settleS);
     void collect();
+    /// The feed frame of the plant's truth (global).
+    Transform trueFeed(const sim::PlantSnapshot& truth) const;
     RunSummary summarise(double wallS);
     std::shared_ptr<const FeedPath> scenarioPath() const;
 
@@ -162,6 +170,7 @@ class SimSession {
     std::array<double, 3> cabinMin20_{}, cabinMax20_{};
     bool have20_ = false;
     double feedPeakInitial_ = 0.0, feedPeakSteady_ = 0.0;
+    double trackerDeviationMax_ = 0.0, trackerDeviationChangeMax_ = 0.0;
     std::vector<double> loopUs_;
     std::vector<double> planMs_;
     std::vector<double> wallPeriodsS_;

@@ -125,22 +125,27 @@ CabinEstimator::Gains CabinEstimator::gainsFor(double dtS, bool& fadingChosen) c
     return fadingChosen ? fadingGains : expandingGains;
 }
 
-bool CabinEstimator::consistentWithPrediction(const TrackerSample& sample) {
-    CabinPrediction predicted;
-    predict(sample.timestampS, predicted);
-    const double gapS = std::min(sample.timestampS - stateTimeS_, settings_.maxHorizonS);
-    const double allowedM = settings_.jumpLimitM + 0.5 * settings_.maxAccelMPerS2 * gapS * gapS;
-    const double distanceM = (sample.pose.translation() - predicted.pose.translation()).norm();
-    const double angleRad =
-        logRotation(sample.pose.linear() * predicted.pose.linear().transpose()).norm();
+bool CabinEstimator::consistentWithPrediction(const TrackerSample& sample, bool overGap) {
+    double gapS = sample.timestampS - stateTimeS_;
+    if (!overGap) gapS = std::min(gapS, settings_.maxHorizonS);
+    const Vec3 position = position_ + velocity_ * gapS + 0.5 * acceleration_ * gapS * gapS;
+    const Mat3 rotation =
+        expRotation(angularVelocity_ * gapS + 0.5 * angularAcceleration_ * gapS * gapS) * rotation_;
+    const double slack = 0.5 * settings_.maxAccelMPerS2 * gapS * gapS;
+    const double distanceM = (sample.pose.translation() - position).norm();
+    const double angleRad = logRotation(sample.pose.linear() * rotation.transpose()).norm();
     lastRejectDistanceM_ = distanceM;
-    return distanceM <= allowedM && angleRad <= settings_.jumpLimitRad;
+    // The same slack at the cabin's rim for the orientation (jumpLimitRad is set that way).
+    const double rimM = settings_.jumpLimitM / settings_.jumpLimitRad;
+    return distanceM <= settings_.jumpLimitM + slack &&
+           angleRad <= settings_.jumpLimitRad + slack / rimM;
 }
 
 SampleVerdict CabinEstimator::reject(const TrackerSample& sample, SampleVerdict verdict,
                                      RejectCause cause) {
-    if (rejectStreak_ == 0)
-        rejectingSinceS_ = std::isfinite(sample.timestampS) ? sample.timestampS : stateTimeS_;
+    const double t = std::isfinite(sample.timestampS) ? sample.timestampS : stateTimeS_;
+    if (rejectStreak_ == 0) rejectingSinceS_ = t;
+    lastRejectedS_ = t;
     ++rejectStreak_;
     lastRejectCause_ = cause;
     if (verdict == SampleVerdict::RejectedImplausible) ++stats_.rejected;
@@ -221,8 +226,11 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
         return SampleVerdict::Initialised;
     }
     if (sample.timestampS - stateTimeS_ > settings_.reinitGapS) {
-        // Back after a gap: only where the cabin can be.
-        if (!consistentWithPrediction(sample))
+        // Long since the last accepted sample. After a gap without data the cabin went on
+        // moving unseen; after a streak of rejected data nothing is known to have moved it.
+        const bool dataGap = rejectStreak_ == 0 ||
+                             sample.timestampS - lastRejectedS_ > settings_.reinitGapS;
+        if (!consistentWithPrediction(sample, dataGap))
             return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::Jump);
         ++stats_.reinitialisations;
         initialise(sample);
@@ -264,7 +272,7 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
     if (gating && (maxAbs(rp) > k * sigmaP || maxAbs(rr) > k * sigmaR)) {
         if (stats_.consecutiveRejections >= settings_.maxConsecutiveRejections) {
             // The cabin really is elsewhere than the filter thinks, if it can be there.
-            if (!consistentWithPrediction(sample))
+            if (!consistentWithPrediction(sample, false))
                 return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::Jump);
             ++stats_.reinitialisations;
             initialise(sample);

@@ -43,12 +43,14 @@
 // as k sigma), never below the tracker's stated accuracy. After maxConsecutiveRejections
 // rejections in a row the next outlier is taken as the truth (the cabin really is there, the
 // filter did not follow it) only if it is physically possible: within jumpLimit of the
-// prediction, plus what maxAccel can add over the gap (counted up to maxHorizonS, beyond which
-// the machine is held and the cabin stands). Otherwise it is rejected as implausible, and so
-// is every later sample that does not come back to the prediction: the filter never re-locks
-// onto data the cabin cannot have produced (a bias step, a jump of garbage); it re-acquires
-// only on samples consistent with where it was. A gap longer than reinitGapS between accepted
-// samples re-initialises on the first sample that passes the same test.
+// prediction, plus what maxAccel can add over the streak (counted up to maxHorizonS only).
+// Otherwise it is rejected as implausible, and so is every later sample that does not come
+// back to the prediction: the filter never re-locks onto data the cabin cannot have produced
+// (a bias step, a jump of garbage); it re-acquires only on samples consistent with where it
+// was. A gap without data longer than reinitGapS re-initialises on the first sample within
+// jumpLimit + maxAccel gap^2 / 2 of the state extrapolated over the gap (the cabin swings on
+// while nobody looks); what comes back wrong after a gap is the encoders' to catch
+// (TrackerConsistency).
 // Plausibility. Whatever the filter's state, a sample outside the workspace box (the towers'
 // footprint, ground to tower tops) or whose orientation is not a rotation is rejected as
 // implausible; so is a locked sample with a NaN in it (counted as a rejection: the tracker
@@ -197,9 +199,13 @@ class CabinEstimator {
     Mat3 rotation_ = Mat3::Identity();
     Vec3 angularVelocity_ = Vec3::Zero();
     Vec3 angularAcceleration_ = Vec3::Zero();
-    /// A sample within the plausibility limits of the prediction at its time (after a gap
-    /// or a run of outliers); fills lastRejectDistanceM_ either way.
-    bool consistentWithPrediction(const TrackerSample& sample);
+    /// A sample within the plausibility limits of the prediction at its time; fills
+    /// lastRejectDistanceM_ either way. After a run of outliers (overGap false) the data kept
+    /// coming, and the prediction is held beyond maxHorizonS: a step in the data never becomes
+    /// acceptable by lasting. After a gap without data (overGap true) the cabin went on as it
+    /// was moving (a pendulum swing does not stop with the winches): the state is extrapolated
+    /// over the whole gap and maxAccel counted over all of it.
+    bool consistentWithPrediction(const TrackerSample& sample, bool overGap);
     /// Counts a rejection of `cause` (the streak, its start, the cause).
     SampleVerdict reject(const TrackerSample& sample, SampleVerdict verdict, RejectCause cause);
 
@@ -218,6 +224,7 @@ class CabinEstimator {
     int repeatedSamples_ = 0;
     int rejectStreak_ = 0;  ///< every kind of rejection in a row (stats_ counts outliers)
     double rejectingSinceS_ = 0.0;
+    double lastRejectedS_ = 0.0;
     RejectCause lastRejectCause_ = RejectCause::None;
     double lastRejectDistanceM_ = 0.0;
 };

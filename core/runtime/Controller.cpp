@@ -637,6 +637,8 @@ void Controller::superviseTracker(double nowS, const TrackerHealth& health, Safe
         }
     }
     consistency_.update(measured.pose, predicted, nowS, in);
+    snapshot_.trackerDeviationM = consistency_.deviationM();
+    snapshot_.trackerDeviationChangeM = consistency_.windowChangeM();
 }
 
 void Controller::superviseArrival(SafetyInputs& in) {

@@ -87,6 +87,10 @@ struct ControllerSnapshot {
     /// for planning that is due in simulated time: see cycle()).
     double loopUs = 0.0;
     SafetyText lastRefusal;  ///< the newest refusal (command, gate), for the console
+    /// The tracker's cabin against the encoder-predicted one (TrackerConsistency): its size
+    /// and its largest change within the window (0 while no window is full).
+    double trackerDeviationM = 0.0;
+    double trackerDeviationChangeM = 0.0;
     std::uint64_t latestAlarmSequence = 0;
     bool pathFinished = false;
 };

@@ -593,9 +593,9 @@ void Supervisor::check(const SafetyInputs& in, double timeS, SafetyVerdict& out)
     for (int s = 0; s < kConditionSlots; ++s)
         previousMasks_[s] = conditions_[s].quiet ? std::uint8_t{0} : conditions_[s].axisMask;
 
-    trackerGood_ = !conditionActive(AlarmCode::TrackerLost) &&
-                   !conditionActive(AlarmCode::TrackerStale) &&
-                   !conditionActive(AlarmCode::TrackerFrozen);
+    trackerGood_ = true;
+    for (AlarmCode code : kConditionOrder)
+        if (isTrackerCode(code) && conditionActive(code)) trackerGood_ = false;
     verdict_.state = state_;
     verdict_.drivesEnabled = energised(state_);
     verdict_.allowWinchMotion = state_ == SupervisorState::Tracking;

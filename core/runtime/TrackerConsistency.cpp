@@ -14,10 +14,15 @@ void TrackerConsistency::reset() {
     historyHead_ = 0;
     deviationM_ = 0.0;
     windowChangeM_ = 0.0;
+    latched_ = false;
 }
 
 void TrackerConsistency::update(const Transform& measured, const Transform& predicted, double nowS,
                                 SafetyInputs& out) {
+    if (latched_) {
+        out.report(AlarmCode::TrackerDisagreement, 0, text_);
+        return;
+    }
     const Vec3 deviation = measured.translation() - predicted.translation();
     const Mat3 turn = measured.linear() * predicted.linear().transpose();
     const double angleRad = std::acos(std::clamp(0.5 * (turn.trace() - 1.0), -1.0, 1.0));
@@ -29,12 +34,16 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
             "%.1f mm)",
             1e3 * deviationM_, 1e3 * limits_.trackerMaxDeviationM);
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
+        latched_ = true;
+        return;
     } else if (angleRad > limits_.trackerMaxDeviationRad) {
         text_.format(
             "tracker's cabin turned %.2f deg from the encoder-predicted cabin (the model's stated "
             "error %.2f deg)",
             radToDeg(angleRad), radToDeg(limits_.trackerMaxDeviationRad));
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
+        latched_ = true;
+        return;
     }
 
     const double dtS = seeded_ ? nowS - lastS_ : 0.0;
@@ -75,6 +84,7 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
             1e3 * change, limits_.trackerDeviationWindowS, 1e3 * allowedM,
             1e3 * limits_.trackerMaxDeviationRateMPerS);
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
+        latched_ = true;
     }
 }
 

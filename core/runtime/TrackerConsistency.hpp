@@ -16,6 +16,9 @@
 // or a step below 2 mm, is indistinguishable from the cabin's own deviation until the total
 // passes 80 mm, and the compensation passes it to the feed. Closing that gap takes a second,
 // independent measurement of the cabin or the feed.
+// A disagreement, once seen, stands until reset(): a tracker that was seen to lie is not
+// trusted again because its data look steady (a bias step passes the change test once it has
+// left the window), so the machine stays held until the operator aborts or homes.
 // Allocation-free; runs in the control loop.
 #include <array>
 
@@ -33,7 +36,7 @@ class TrackerConsistency {
 
     explicit TrackerConsistency(const SafetyLimits& limits);
 
-    /// Forgets the history (a new path, a re-acquired tracker).
+    /// Forgets the history and the verdict (a new path, the operator's abort or homing).
     void reset();
     /// One cycle: the tracker's (estimated) cabin and the encoder-predicted one. Conditions go
     /// to `out`.
@@ -56,6 +59,7 @@ class TrackerConsistency {
     double deviationM_ = 0.0;
     double windowChangeM_ = 0.0;
     SafetyText text_;
+    bool latched_ = false;
 };
 
 }  // namespace m3

@@ -12,6 +12,7 @@
 #  - Required: every field of every section below, except the following which may be left out:
 #      gravity_m_s2                    default 9.80665 (standard gravity)
 #      planner.*                       defaults of core/config/Config.hpp (whole section optional)
+#      supervision.*                   defaults of core/config/Config.hpp (whole section optional)
 #      stewart.leg_min_m, leg_max_m    derived together when both are left out:
 #                                      leg_min = actuator_basic_length + stroke,
 #                                      leg_max = leg_min + stroke

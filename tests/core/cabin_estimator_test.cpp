@@ -4,6 +4,8 @@
 // clean restart after a dropout. Truth comes from the analytic motions below.
 #include "core/runtime/CabinEstimator.hpp"
 
+#include "core/config/ConfigLoader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -257,12 +259,13 @@ TEST(CabinEstimator, OrientationOutlierIsRejected) {
 
 // A step that persists is the truth: after maxConsecutiveRejections rejections the filter
 // starts again on it.
-TEST(CabinEstimator, PersistentStepReinitialisesAfterBoundedRejections) {
+TEST(CabinEstimator, PersistentStepWithinTheJumpLimitReinitialisesAfterBoundedRejections) {
     constexpr int kStep = 600;
     std::vector<SampleVerdict> verdicts;
     CabinEstimator estimator;
+    ASSERT_GT(estimator.settings().jumpLimitM, 0.0015);
     const auto step = [](int k, TrackerSample& s) {
-        if (k >= kStep) s.pose.translation().y() += 0.005;
+        if (k >= kStep) s.pose.translation().y() += 0.0015;
     };
     const std::vector<Vec3> predictions = predictionsWith(step, verdicts, estimator, 3.0);
     const int maxRejections = estimator.settings().maxConsecutiveRejections;
@@ -273,8 +276,73 @@ TEST(CabinEstimator, PersistentStepReinitialisesAfterBoundedRejections) {
     EXPECT_EQ(estimator.stats().reinitialisations, 1u);
     // Tracking the stepped cabin again half a second later.
     const int later = kStep + 165;
-    const Vec3 truth = swingingCabin(later * kDt + 0.005).translation() + Vec3(0.0, 0.005, 0.0);
+    const Vec3 truth = swingingCabin(later * kDt + 0.005).translation() + Vec3(0.0, 0.0015, 0.0);
     EXPECT_LT((predictions[later] - truth).norm(), 20e-6);
+}
+
+TEST(CabinEstimator, AStepBeyondTheJumpLimitIsNeverReLockedOnto) {
+    // A 10 mm bias for 2 s on the swinging cabin (a tracker gone wrong while tracking):
+    // rejected sample after sample however long it lasts, and the filter never re-initialises.
+    constexpr int kFrom = 600, kTo = 1260;
+    std::vector<SampleVerdict> verdicts;
+    CabinEstimator estimator;
+    const auto step = [](int k, TrackerSample& s) {
+        if (k >= kFrom && k < kTo) s.pose.translation().y() += 0.010;
+    };
+    predictionsWith(step, verdicts, estimator, (kTo - 0.5) * kDt);
+    ASSERT_EQ(verdicts.size(), static_cast<std::size_t>(kTo));
+    for (int k = kFrom; k < kTo; ++k) {
+        ASSERT_TRUE(verdicts[k] == SampleVerdict::RejectedOutlier ||
+                    verdicts[k] == SampleVerdict::RejectedImplausible)
+            << k << " " << toString(verdicts[k]);
+    }
+    EXPECT_EQ(verdicts[kTo - 1], SampleVerdict::RejectedImplausible);
+    EXPECT_EQ(estimator.stats().reinitialisations, 0u);
+    const TrackerHealth during = estimator.health((kTo - 1) * kDt);
+    EXPECT_TRUE(during.stale);
+    EXPECT_EQ(during.consecutiveRejections, kTo - kFrom);
+    EXPECT_EQ(during.lastRejectCause, RejectCause::Jump);
+    EXPECT_NEAR(during.lastRejectDistanceM, 0.010, 0.002);
+}
+
+TEST(CabinEstimator, AfterABurstOfImpossibleDataTheHeldCabinIsReAcquired) {
+    // The machine holds the cabin while the tracker is wrong; when its data come back to where
+    // the cabin stands, the first sample within the jump limit is taken.
+    constexpr int kFrom = 600, kTo = 1260;
+    CabinEstimator estimator;
+    NoisyTracker tracker;
+    const Transform still = swingingCabin(0.0);
+    SampleVerdict atReturn = SampleVerdict::Accepted;
+    for (int k = 0; k < kTo + 100; ++k) {
+        TrackerSample s = sampleAt(k, k * kDt, tracker.measure(still));
+        if (k >= kFrom && k < kTo) s.pose.translation().x() += 0.010;
+        const SampleVerdict v = estimator.update(s);
+        if (k == kTo) atReturn = v;
+    }
+    EXPECT_EQ(atReturn, SampleVerdict::Initialised);
+    EXPECT_EQ(estimator.stats().reinitialisations, 1u);
+    CabinPrediction p;
+    ASSERT_TRUE(estimator.predict((kTo + 99) * kDt, p));
+    EXPECT_LT((p.pose.translation() - still.translation()).norm(), 20e-6);
+}
+
+TEST(CabinEstimator, ImpossibleSamplesAreRejectedWhateverTheState) {
+    CabinEstimator estimator(CabinEstimatorSettings::fromConfig(loadConfig(
+        std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml")));
+    TrackerSample far = sampleAt(1, 0.0, swingingCabin(0.0));
+    far.pose.translation() = Vec3::Constant(1e6);  // a thousand kilometres off
+    EXPECT_EQ(estimator.update(far), SampleVerdict::RejectedImplausible);
+    TrackerSample scaled = sampleAt(2, kDt, swingingCabin(kDt));
+    scaled.pose.linear() *= 2.0;  // no rotation
+    EXPECT_EQ(estimator.update(scaled), SampleVerdict::RejectedImplausible);
+    EXPECT_FALSE(estimator.health(kDt).hasData);  // nothing taken: never initialised on them
+    EXPECT_EQ(estimator.health(kDt).lastRejectCause, RejectCause::NotARotation);
+    EXPECT_EQ(estimator.update(sampleAt(3, 2 * kDt, swingingCabin(2 * kDt))),
+              SampleVerdict::Initialised);
+    far.sequence = 4;
+    far.timestampS = 3 * kDt;
+    EXPECT_EQ(estimator.update(far), SampleVerdict::RejectedImplausible);
+    EXPECT_EQ(estimator.health(3 * kDt).lastRejectCause, RejectCause::OutsideWorkspace);
 }
 
 TEST(CabinEstimator, StaleDetection) {

@@ -385,7 +385,9 @@ TEST(ConfigValidation, EveryPhysicalFieldOfTheDefaultFileIsRequired) {
     int checked = 0;
     for (const FieldLine& f : fields) {
         // Documented as optional in the file's header; anchors_m's value is a block list.
-        if (f.section == "planner" || f.key == "gravity_m_s2" || f.key == "anchors_m") continue;
+        if (f.section == "planner" || f.section == "supervision" || f.key == "gravity_m_s2" ||
+            f.key == "anchors_m")
+            continue;
         const std::string path = f.section.empty() ? f.key : f.section + "." + f.key;
         std::vector<std::string> lines = splitLines(text);
         lines.erase(lines.begin() + f.line - 1);
@@ -907,7 +909,7 @@ TEST(DeviceConfig, TheSectionAndEachFieldMayBeLeftOut) {
             << f.section << "." << f.key;
         ++checked;
     }
-    EXPECT_EQ(checked, 18);
+    EXPECT_EQ(checked, 21);
 }
 
 TEST(DeviceConfig, EveryDeviceNumberHasABoundedRange) {
@@ -926,7 +928,43 @@ TEST(DeviceConfig, EveryDeviceNumberHasABoundedRange) {
         }
         ++checked;
     }
-    EXPECT_EQ(checked, 13);
+    EXPECT_EQ(checked, 16);
+}
+
+TEST(DeviceConfig, AWatchdogShorterThanTwoControlCyclesIsRefusedWithItsLine) {
+    const std::string text = readText(kFast50mPath);
+    // Two 330 Hz cycles are 6.06 ms.
+    const Edit edit = replaceLine(text, "    watchdog_s: 0.01 ", "    watchdog_s: 0.005");
+    const ConfigError e = errorOf(edit.text);
+    EXPECT_EQ(e.field(), "devices.cable_drives.watchdog_s");
+    EXPECT_EQ(e.line(), edit.line);
+    EXPECT_TRUE(contains(e.problem(), "shorter than two control cycles")) << e.what();
+}
+
+TEST(SupervisionConfig, TheSectionIsOptionalAndEveryNumberBounded) {
+    const std::string text = readText(kFast50mPath);
+    const SupervisionConfig defaults;
+    std::vector<std::string> lines = splitLines(text);
+    const int from = lineStarting(text, "supervision:");
+    const int to = lineStarting(text, "# Optional section: which implementation");
+    ASSERT_GT(to, from);
+    lines.erase(lines.begin() + from - 1, lines.begin() + to - 1);
+    const Config c = loadConfigFromString(joinLines(lines), kSource);
+    EXPECT_EQ(c.supervision.trackerJumpLimitM, defaults.trackerJumpLimitM);
+    EXPECT_EQ(c.supervision.trackerMaxDeviationM, defaults.trackerMaxDeviationM);
+    int checked = 0;
+    for (const FieldLine& f : fieldLines(text)) {
+        if (f.section != "supervision") continue;
+        for (const std::string bad : {"1e30", "-1e30", "0", ".nan"}) {
+            std::vector<std::string> edited = splitLines(text);
+            edited[static_cast<std::size_t>(f.line - 1)] = "  " + f.key + ": " + bad;
+            const ConfigError e = errorOf(joinLines(edited));
+            EXPECT_EQ(e.field(), "supervision." + f.key) << bad;
+            EXPECT_EQ(e.line(), f.line) << f.key;
+        }
+        ++checked;
+    }
+    EXPECT_EQ(checked, 7);
 }
 
 TEST(DeviceConfig, ImplementationIsAChoice) {

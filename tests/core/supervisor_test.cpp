@@ -532,7 +532,7 @@ std::vector<LimitCase> limitCases(const SafetyLimits& limits) {
         {"winch following error",
          [](SafetyInputs& in, const SafetyLimits&) { in.winchFollowingErrorM[4] = 0.03; },
          AlarmCode::WinchFollowingError, 5,
-         "winch 5 following error 30.0 mm above the limit 20.0 mm", S::Fault},
+         "winch 5 following error 30.0 mm above the limit 5.0 mm", S::Fault},
         // Half the motion controller's 2 mm trip.
         {"leg following error",
          [](SafetyInputs& in, const SafetyLimits&) { in.legFollowingErrorM[5] = -0.0015; },
