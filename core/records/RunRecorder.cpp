@@ -163,6 +163,17 @@ class RunRecorder::Writer {
         if (thread_.joinable()) thread_.join();
     }
 
+    /// After writeTotals(): the WAL folded into the database and WAL mode left, so that the
+    /// closed record is the one file. (Closing the last connection would checkpoint too, but
+    /// leave the file in WAL mode: a reader then needs to create -shm beside it.)
+    void foldWal() {
+        std::string error;
+        if (!db_.tryExec("PRAGMA wal_checkpoint(TRUNCATE)", error))
+            setError("wal checkpoint: " + error);
+        else if (db_.queryText("PRAGMA journal_mode=DELETE") != "delete")
+            setError("run record left in WAL mode (another connection open?)");
+    }
+
     /// After stop(): the totals into the run row.
     void writeTotals(std::uint64_t dropped) {
         sqlite::Statement update(
@@ -307,7 +318,9 @@ std::size_t checkedCapacity(const RunRecorderOptions& options) {
 void prepareFile(const std::filesystem::path& path, bool replace) {
     namespace fs = std::filesystem;
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    if (fs::exists(path)) {
+    // symlink_status: a link at the path is the entry that exists (and is removed), never
+    // its target. (A directory others can write to needs more: see RecordDirectory.)
+    if (fs::exists(fs::symlink_status(path))) {
         if (!replace) throw std::runtime_error("run record " + path.string() + " already exists");
         fs::remove(path);
     }
@@ -321,6 +334,10 @@ void prepareFile(const std::filesystem::path& path, bool replace) {
 RunRecorder::RunRecorder(const std::filesystem::path& databasePath, const RunHeader& header,
                          const RunRecorderOptions& options)
     : path_(databasePath), queue_(checkedCapacity(options)) {
+    if (options.recordRateHz < 0.0 || !std::isfinite(options.recordRateHz))
+        throw std::invalid_argument("run recorder: the record rate must be 0 (full) or positive");
+    recordPeriodS_ = options.recordRateHz > 0.0 ? 1.0 / options.recordRateHz : 0.0;
+    for (auto& next : nextKeptS_) next.store(-HUGE_VAL, std::memory_order_relaxed);
     prepareFile(path_, options.replaceExisting);
     writer_ = std::make_unique<Writer>(path_, header, options, queue_);
     open_.store(true, std::memory_order_release);
@@ -334,7 +351,41 @@ RunRecorder::~RunRecorder() {
     }
 }
 
+bool RunRecorder::keepAtRecordRate(const RecordRow& row) noexcept {
+    double timeS = 0.0;
+    std::size_t stream = 0;
+    if (const auto* c = std::get_if<CommandRow>(&row)) {
+        // A row that orders no winch pulses carries leg setpoints only (an order of no pulses
+        // leaves the card as it is): decimated. Every winch order is kept.
+        for (int i = 0; i < kAxes; ++i)
+            if (c->winchPulses[i] != 0 || c->winchFrequencyHz[i] != 0.0) return true;
+        timeS = c->timeS;
+        stream = 0;
+    } else if (const auto* m = std::get_if<MeasurementRow>(&row)) {
+        timeS = m->timeS;
+        stream = 1;
+    } else if (const auto* e = std::get_if<ErrorRow>(&row)) {
+        timeS = e->timeS;
+        stream = 2;
+    } else {
+        return true;
+    }
+    // Within a microsecond of the grid counts as on it (row times are sums of periods).
+    constexpr double kSlackS = 1e-6;
+    const double next = nextKeptS_[stream].load(std::memory_order_relaxed);
+    if (timeS + kSlackS < next) return false;
+    // On the grid of periods while the rows come steadily; from this row after a gap.
+    nextKeptS_[stream].store(
+        timeS - next < recordPeriodS_ ? next + recordPeriodS_ : timeS + recordPeriodS_,
+        std::memory_order_relaxed);
+    return true;
+}
+
 bool RunRecorder::record(const RecordRow& row) noexcept {
+    if (recordPeriodS_ > 0.0 && open_.load(std::memory_order_acquire) && !keepAtRecordRate(row)) {
+        decimated_.fetch_add(1, std::memory_order_relaxed);
+        return true;
+    }
     if (open_.load(std::memory_order_acquire) && queue_.tryPush(row)) return true;
     dropped_.fetch_add(1, std::memory_order_relaxed);
     droppedByKind_[row.index()].fetch_add(1, std::memory_order_relaxed);
@@ -350,9 +401,10 @@ void RunRecorder::close() {
     open_.store(false, std::memory_order_release);
     writer_->stop();
     writer_->writeTotals(dropped_.load());
+    writer_->foldWal();
     finalStats_ = stats();
     finalError_ = writer_->lastError();
-    writer_.reset();  // closes the database, which checkpoints the WAL
+    writer_.reset();  // closes the database
 }
 
 std::uint64_t RunRecorder::pendingRows() const {
@@ -365,6 +417,7 @@ RecorderStats RunRecorder::stats() const {
     RecorderStats s;
     s.queued = queue_.pushed();
     s.dropped = dropped_.load();
+    s.decimated = decimated_.load();
     for (std::size_t k = 0; k < kRowKinds; ++k) s.droppedByKind[k] = droppedByKind_[k].load();
     s.written = writer_->written();
     s.failed = writer_->failed();

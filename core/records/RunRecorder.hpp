@@ -8,7 +8,13 @@
 // (0.25 s) and every commitRows rows, in WAL mode with synchronous=NORMAL: a committed batch is
 // in the WAL file as soon as COMMIT returns, so a process killed with SIGKILL loses at most
 // what was still queued or in the open batch — under a second at any rate the writer keeps
-// up with. (A power cut may lose more: WAL is synced only at checkpoints.)
+// up with. (A power cut may lose more: WAL is synced only at checkpoints.) close() folds the
+// WAL into the database (wal_checkpoint(TRUNCATE)) and returns it to journal_mode DELETE: a
+// closed record is the one file, with no -wal or -shm beside it, readable where it is copied.
+//
+// Size: at full rate a record grows by about 360 MB per hour of a 330 Hz loop (measurements,
+// errors and leg setpoints every cycle). RunRecorderOptions::recordRateHz keeps those three
+// streams at a lower rate; winch orders, plans, waits, events and loop timing stay in full.
 //
 // Schema (version kSchemaVersion; times are controller time in s unless said otherwise;
 // axes numbered from 1; rows in insertion order = rowid order):
@@ -68,14 +74,19 @@ struct RunRecorderOptions {
     double idleSleepS = 0.002;          ///< the writer's nap when the queue is empty
     double busyTimeoutS = 10.0;         ///< wait this long for a database lock held elsewhere
     bool replaceExisting = true;        ///< delete an existing file (and its -wal, -shm) first
+    /// Rows per second (of row time) kept of the full-rate streams: measurements, errors and
+    /// command rows that order no winch pulses (leg setpoints only). 0: every row. Winch
+    /// orders, plans, waits, events and loop timing are always kept in full.
+    double recordRateHz = 0.0;
 };
 
 struct RecorderStats {
     std::uint64_t queued = 0;   ///< rows accepted by record()
     std::uint64_t dropped = 0;  ///< rows refused because the queue was full
     std::array<std::uint64_t, kRowKinds> droppedByKind{};  ///< in RecordRow's order
-    std::uint64_t written = 0;                             ///< rows committed to the database
-    std::uint64_t failed = 0;  ///< rows the database refused (see lastError)
+    std::uint64_t decimated = 0;  ///< rows left out by design (recordRateHz), not dropped
+    std::uint64_t written = 0;    ///< rows committed to the database
+    std::uint64_t failed = 0;     ///< rows the database refused (see lastError)
     std::uint64_t commits = 0;
 };
 
@@ -88,6 +99,7 @@ class RunRecorder {
     RunRecorder& operator=(const RunRecorder&) = delete;
 
     /// Queue one row; false (and counted) when the queue is full or the recorder is closed.
+    /// A row left out by the record rate counts as decimated and returns true.
     /// Never blocks, never allocates; callable from any thread.
     bool record(const RecordRow& row) noexcept;
     bool record(const CommandRow& row) noexcept { return record(RecordRow(row)); }
@@ -101,7 +113,8 @@ class RunRecorder {
     /// Blocks until every row queued before the call is committed (not for the control loop;
     /// for tests, the end of a phase, or a headless run pacing itself against the writer).
     void flush();
-    /// Drains the queue, commits, writes the run's totals, stops the thread. Idempotent. Call
+    /// Drains the queue, commits, writes the run's totals, folds the WAL into the database
+    /// and leaves WAL mode, stops the thread. Idempotent. Call
     /// it (and stats/lastError/pendingRows) from the thread that owns the recorder; record()
     /// after close() drops the row.
     void close();
@@ -115,8 +128,14 @@ class RunRecorder {
 
   private:
     class Writer;
+    bool keepAtRecordRate(const RecordRow& row) noexcept;
 
     std::filesystem::path path_;
+    double recordPeriodS_ = 0.0;  ///< 0: every row
+    /// Per full-rate stream (commands, measurements, errors): the row time from which the
+    /// next row is kept.
+    std::array<std::atomic<double>, 3> nextKeptS_{};
+    std::atomic<std::uint64_t> decimated_{0};
     RecordQueue<RecordRow> queue_;
     std::atomic<bool> open_{false};
     std::atomic<std::uint64_t> dropped_{0};

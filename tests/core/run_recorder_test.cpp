@@ -248,7 +248,9 @@ TEST(RunRecorder, DatabaseIsInWalMode) {
     EXPECT_TRUE(fs::exists(path.string() + "-wal"));  // the log lives beside the database
     EXPECT_EQ(RunReader(path).journalMode(), "wal");
     recorder.close();
-    EXPECT_EQ(RunReader(path).journalMode(), "wal");  // persistent in the file
+    // Closed: the WAL folded in and WAL mode left, the database the one file.
+    EXPECT_EQ(RunReader(path).journalMode(), "delete");
+    EXPECT_FALSE(fs::exists(path.string() + "-wal"));
 }
 
 // Without any flush, rows reach the database within the commit interval (0.25 s).

@@ -25,7 +25,7 @@ TEST(RunRecord, PaperLineRunIsRecordedInFull) {
     }  // closing the session closes the record
     ASSERT_TRUE(summary.completed);
     records::RunReader reader(path);
-    EXPECT_EQ(reader.journalMode(), "wal");
+    EXPECT_EQ(reader.journalMode(), "delete");  // closed: the WAL folded in, one file
     EXPECT_NE(reader.run().configYaml.find("anchors_m"), std::string::npos);
     // Measurements and errors at the control rate over the whole run from the start.
     const std::int64_t measurements = reader.rowCount("measurements");
