@@ -22,6 +22,14 @@ struct RefusedError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// A run stopped by a signal (SIGINT, SIGTERM) after it closed its record and wrote its
+/// outputs: the message on stderr, exit code 128 + the signal's number (as a shell reports a
+/// process the signal ended).
+struct StoppedError : std::runtime_error {
+    StoppedError(int number, const std::string& what) : std::runtime_error(what), signal(number) {}
+    int signal;
+};
+
 struct Context {
     std::string configPath;
     /// Loads (once) and returns the configuration named by --config.

@@ -6,13 +6,14 @@
 // numeric columns only, time first.
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <sstream>
+#include <system_error>
 
 #include "app/m3ctl/Command.hpp"
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
+#include "core/records/OutputFiles.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/trajectory/CabinStart.hpp"
 #include "core/workspace/ReferencePaths.hpp"
@@ -111,8 +112,15 @@ void addPlantCommand(CLI::App& app, Context& context) {
             throw UsageError(message.str());
         }
 
-        std::ofstream csv(args->out);
-        if (!csv) throw UsageError("--out: cannot write '" + args->out + "'");
+        // A temporary beside --out, renamed over it at the end: a link planted at --out is
+        // replaced, never written through, and a failed run leaves the old file as it was.
+        std::unique_ptr<records::AtomicFile> file;
+        try {
+            file = std::make_unique<records::AtomicFile>(args->out);
+        } catch (const std::system_error& e) {
+            throw UsageError("--out: cannot write '" + args->out + "': " + e.code().message());
+        }
+        std::ostream& csv = file->stream();
         csv.precision(10);
 
         sim::Plant plant(
@@ -140,8 +148,11 @@ void addPlantCommand(CLI::App& app, Context& context) {
             writeRow(csv, plant.snapshot());
             ++rows;
         }
-        csv.close();
-        if (!csv) throw UsageError("--out: writing '" + args->out + "' failed");
+        try {
+            file->commit();
+        } catch (const std::system_error& e) {
+            throw UsageError("--out: writing '" + args->out + "' failed: " + e.code().message());
+        }
         const double wallS =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 

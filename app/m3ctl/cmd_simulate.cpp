@@ -1,16 +1,59 @@
 // m3ctl simulate: a scenario of issue 4 run headless on the simulated world — the paper's arc
 // and line, or station keeping — with its summary, its SQLite record and plots in the manner
 // of the paper's Figs. 6-8.
+//
+// The outputs (issue 8): the run holds its --out directory's lock from start to end, refuses
+// a directory that holds a record unless --overwrite, writes everything in a private folder
+// there and moves it into place at the end (records::RecordDirectory); SIGINT and SIGTERM
+// stop the machine, close the record and write the summary before the tool exits 128 + N.
+#include <signal.h>
+
+#include <atomic>
 #include <filesystem>
-#include <fstream>
 
 #include "app/m3ctl/Command.hpp"
 #include "app/plots/PngPlot.hpp"
 #include "app/session/SimSession.hpp"
+#include "core/records/OutputFiles.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 
 namespace m3::cli {
 namespace {
+
+// What a record directory holds, in the order it is moved into place: summary.json last, as
+// the sign that the record is whole.
+const std::vector<std::string> kRecordNames = {
+    "run.sqlite",       "run.sqlite-wal", "run.sqlite-shm",    "run.sqlite-journal",
+    "cables_theta.png", "errors.png",     "preadjustment.png", "summary.json"};
+
+// The handler only stores the signal's number; SimSession::run() looks at it each cycle.
+std::atomic<int> gStopSignal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler may only touch this");
+
+void onStopSignal(int signal) {
+    gStopSignal.store(signal, std::memory_order_relaxed);
+}
+
+/// SIGINT and SIGTERM set gStopSignal while the run goes; the earlier handlers come back after.
+class StopOnSignals {
+  public:
+    StopOnSignals() {
+        struct sigaction action {};
+        action.sa_handler = onStopSignal;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESTART;
+        for (int k = 0; k < 2; ++k) ::sigaction(kSignals[k], &action, &previous_[k]);
+    }
+    ~StopOnSignals() {
+        for (int k = 0; k < 2; ++k) ::sigaction(kSignals[k], &previous_[k], nullptr);
+    }
+    StopOnSignals(const StopOnSignals&) = delete;
+    StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+  private:
+    static constexpr int kSignals[2] = {SIGINT, SIGTERM};
+    struct sigaction previous_[2]{};
+};
 
 struct SimulateArgs {
     std::string scenario;
@@ -23,6 +66,8 @@ struct SimulateArgs {
     double rampS = ViaPointConfig{}.rampS;
     std::string plannerDelay;
     std::string outDir;
+    bool overwrite = false;
+    double recordRateHz = 0.0;
 };
 
 Json axes(const std::array<app::AxisStats, 3>& a) {
@@ -36,6 +81,7 @@ Json summaryJson(const app::RunSummary& r) {
     return {
         {"scenario", r.scenario},
         {"completed", r.completed},
+        {"stop_reason", r.stopReason.empty() ? Json(nullptr) : Json(r.stopReason)},
         {"outer_loop", r.outerLoop},
         {"ramp_s", r.rampS},
         {"final_state", r.finalState},
@@ -138,7 +184,17 @@ void addSimulateCommand(CLI::App& app, Context& context) {
     cmd->add_flag("--no-preadjust", args->noPreadjust, "start tracking without the preadjustment");
     cmd->add_option("--planner-delay", args->plannerDelay,
                     "MIN_S,MAX_S: delay each coarse step's planning at random");
-    cmd->add_option("--out", args->outDir, "output directory")->required();
+    cmd->add_option("--out", args->outDir,
+                    "output directory (run.sqlite, summary.json, plots); one run at a time, and "
+                    "one that holds a record is refused")
+        ->required();
+    cmd->add_flag("--overwrite", args->overwrite,
+                  "replace the record --out holds (moved aside, removed once the new one is in)");
+    CLI::Option* recordRate =
+        cmd->add_option("--record-rate", args->recordRateHz,
+                        "HZ: record measurements, errors and leg setpoints at this rate "
+                        "(default: every cycle); winch orders, plans and events stay in full")
+            ->check(CLI::Range(0.01, 100000.0));
     cmd->add_flag("--outer-loop", args->outerLoop,
                   "beyond the paper: correct the cable lengths from the tracker (off: open loop)");
     cmd->add_flag("--real-time", args->realTime,
@@ -151,7 +207,11 @@ void addSimulateCommand(CLI::App& app, Context& context) {
     cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long to keep station (s)")
         ->check(CLI::Range(1.0, 86400.0))
         ->capture_default_str();
-    cmd->callback([args, wind, &context] {
+    cmd->callback([args, wind, recordRate, &context] {
+        // From here on SIGINT and SIGTERM only ask the run to stop (the run looks at the flag
+        // from its start), so that its record is closed and its outputs written.
+        gStopSignal.store(0, std::memory_order_relaxed);
+        const StopOnSignals stopOnSignals;
         const Config& config = context.config();
         const sim::SimSettings settings = sim::loadSimSettings(config.sourcePath);
         app::ScenarioOptions options;
@@ -173,16 +233,31 @@ void addSimulateCommand(CLI::App& app, Context& context) {
             options.plannerDelayMinS = d[0];
             options.plannerDelayMaxS = d[1];
         }
+        if (recordRate->count() > 0)
+            options.recordRateHz = requireFinite(args->recordRateHz, "--record-rate");
         const std::filesystem::path dir(args->outDir);
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
         if (ec) throw UsageError("--out: cannot create " + args->outDir + ": " + ec.message());
-        options.recordPath = (dir / "run.sqlite").string();
+        std::unique_ptr<records::RecordDirectory> out;
+        try {
+            out = std::make_unique<records::RecordDirectory>(dir, kRecordNames, args->overwrite);
+        } catch (const records::OutputRefused& e) {
+            if (e.why == records::OutputRefused::Why::HoldsRecord)
+                throw RefusedError(std::string("--out: ") + e.what() +
+                                   " (--overwrite replaces it)");
+            throw RefusedError(std::string("--out: ") + e.what());
+        }
+        options.recordPath = out->staged("run.sqlite").string();
+        options.stopSignal = &gStopSignal;
 
-        app::SimSession session(config, settings, options);
-        const app::RunSummary summary = session.run();
+        app::RunSummary summary;
+        {
+            app::SimSession session(config, settings, options);
+            summary = session.run();
+        }  // closes the record: end time, totals, the WAL folded in
         std::unique_ptr<app::RunSummary> other;
-        if (options.scenario == app::Scenario::PaperLine) {
+        if (options.scenario == app::Scenario::PaperLine && summary.stopReason.empty()) {
             // Fig. 8 compares the line with and without the preadjustment: run the other one.
             app::ScenarioOptions otherOptions = options;
             otherOptions.preadjust = !options.preadjust;
@@ -191,12 +266,23 @@ void addSimulateCommand(CLI::App& app, Context& context) {
             other = std::make_unique<app::RunSummary>(otherSession.run());
         }
         Json json = summaryJson(summary);
+        json["record_rate_hz"] =
+            options.recordRateHz > 0.0 ? Json(options.recordRateHz) : Json(nullptr);
+        json["record_bytes"] = std::filesystem::file_size(out->staged("run.sqlite"));
         if (other) json["other_preadjust_variant"] = summaryJson(*other);
-        std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
         const app::RunSummary* with = options.preadjust ? &summary : other.get();
         const app::RunSummary* without = options.preadjust ? other.get() : &summary;
-        writePlots(dir, summary, with, without);
+        writePlots(out->stagingDir(), summary, with, without);
+        records::writeFileAtomically(out->staged("summary.json"), json.dump(2) + '\n');
+        out->publish();
         printJson(json);
+        const std::string stopReason = !summary.stopReason.empty()
+                                           ? summary.stopReason
+                                           : (other ? other->stopReason : std::string());
+        if (!stopReason.empty())
+            throw StoppedError(
+                gStopSignal.load(),
+                stopReason + ": the machine e-stopped, the record closed in " + args->outDir);
         if (!summary.completed)
             throw RefusedError("scenario did not complete: final state " + summary.finalState);
     });

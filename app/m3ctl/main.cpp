@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
     } catch (const m3::ConfigError& e) {
         std::cerr << "m3ctl: configuration refused: " << e.what() << '\n';
         return 3;
+    } catch (const m3::cli::StoppedError& e) {
+        std::cerr << "m3ctl: " << e.what() << '\n';
+        return 128 + e.signal;
     } catch (const m3::cli::RefusedError& e) {
         std::cerr << "m3ctl: refused: " << e.what() << '\n';
         return 4;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 
@@ -106,10 +108,20 @@ SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
     clock_.advanceTo(world_->timeS());
     controller_ = std::make_unique<Controller>(
         config_, world_->cableDrives(), world_->stewartController(), world_->poseTracker(), clock_);
-    if (!options_.recordPath.empty())
-        recorder_ = std::make_unique<records::RunRecorder>(
-            options_.recordPath,
-            records::RunHeader::fromConfig(config_, toString(options_.scenario)));
+    if (!options_.recordPath.empty()) {
+        records::RunHeader header =
+            records::RunHeader::fromConfig(config_, toString(options_.scenario));
+        records::RunRecorderOptions recording;
+        recording.recordRateHz = options_.recordRateHz;
+        if (recording.recordRateHz > 0.0) {
+            char notes[96];
+            std::snprintf(notes, sizeof notes,
+                          "measurements, errors and leg setpoints recorded at %g Hz",
+                          recording.recordRateHz);
+            header.notes = notes;
+        }
+        recorder_ = std::make_unique<records::RunRecorder>(options_.recordPath, header, recording);
+    }
 }
 
 SimSession::~SimSession() {
@@ -478,16 +490,64 @@ RunSummary SimSession::run() {
     const auto wall = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     };
+    // A stop asked for by a signal (only a flag, set by the handler): looked at between the
+    // phases and every cycle. The machine stops as on the operator's e-stop, with the stop's
+    // reason in the record, and the run ends not completed.
+    std::string stopReason;
+    const auto stopAsked = [&] {
+        const int signal =
+            options_.stopSignal ? options_.stopSignal->load(std::memory_order_relaxed) : 0;
+        if (signal != 0 && stopReason.empty()) {
+            const char* name = sigabbrev_np(signal);
+            stopReason = name ? std::string("stopped by SIG") + name
+                              : "stopped by signal " + std::to_string(signal);
+        }
+        return !stopReason.empty();
+    };
+    const auto stopped = [&] {
+        if (recorder_) {
+            records::EventRow row;
+            row.timeS = clock_.nowS();
+            row.kind = records::EventKind::Event;
+            row.setName("stop");
+            row.setText(stopReason);
+            recorder_->record(row);
+        }
+        controller_->command(OperatorCommand::EStop);
+        advance(0.1);  // the stop reaches the devices and the record
+        if (recorder_) recorder_->flush();
+        RunSummary summary = summarise(wall());
+        summary.stopReason = stopReason;
+        return summary;
+    };
     std::string reason;
-    if (!bringUp(reason) || !loadScenarioPath(reason)) {
+    if (stopAsked()) return stopped();
+    if (!bringUp(reason) || stopAsked() || !loadScenarioPath(reason)) {
+        if (stopAsked()) return stopped();
         RunSummary failed = summarise(wall());
         failed.alarms.push_back(reason);
         return failed;
     }
+    if (stopAsked()) return stopped();
     if (options_.realTime) {
         timingLoop_ = true;
         realTimeEpoch_ = std::chrono::steady_clock::now();
         realTimeEpochSimS_ = clock_.nowS();
+        if (recorder_) {
+            // Controller time against the wall clock from here on, for reading the record.
+            const double unixS =
+                std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                    .count();
+            char text[96];
+            std::snprintf(text, sizeof text, "paced to the wall clock from here: unix %.6f s",
+                          unixS);
+            records::EventRow row;
+            row.timeS = realTimeEpochSimS_;
+            row.kind = records::EventKind::Event;
+            row.setName("real_time");
+            row.setText(text);
+            recorder_->record(row);
+        }
     }
     const CommandResult started = controller_->command(OperatorCommand::Start);
     if (!started.accepted) {
@@ -501,6 +561,7 @@ RunSummary SimSession::run() {
                                     options_.plannerDelayMaxS * controller_->plan()->coarseCount();
     const double endS = clock_.nowS() + limitS;
     while (clock_.nowS() < endS) {
+        if (stopAsked()) return stopped();
         cycleOnce();
         const SupervisorState state = controller_->supervisor().state();
         if (controller_->snapshot().pathFinished || state == SupervisorState::Fault ||

@@ -3,6 +3,7 @@
 // embedded controller, the run record, and the scenarios of issue 4 (the paper's arc and
 // line, station keeping). Used by `m3ctl simulate`, the scenario tests and, later, the console.
 // This is where concrete drivers are wired to the core (app/ only).
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -36,6 +37,12 @@ struct ScenarioOptions {
     double rampS = ViaPointConfig{}.rampS;
     /// Where run.sqlite goes; empty: no record.
     std::string recordPath;
+    /// Rows per second kept of the record's full-rate streams (RunRecorderOptions::
+    /// recordRateHz); 0: every cycle.
+    double recordRateHz = 0.0;
+    /// Set (to the signal's number) by a signal handler: run() looks at it between phases and
+    /// every cycle, and stops the machine as the operator's e-stop does. Null: never.
+    const std::atomic<int>* stopSignal = nullptr;
     double maxSimTimeS = 0.0;  ///< 0: the path's nominal duration plus margin
     /// From the start command on, pace the world to the wall clock and measure the loop.
     bool realTime = false;
@@ -71,6 +78,7 @@ struct RunSummary {
     bool outerLoop = false;
     double rampS = 0.0;      ///< the smooth start and stop the run used
     bool completed = false;  ///< the path's end was reached
+    std::string stopReason;  ///< e.g. "stopped by SIGTERM" (stopSignal); "" otherwise
     std::string finalState;
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     std::array<AxisStats, 3> cabinErrorMm{};
