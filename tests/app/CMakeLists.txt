@@ -11,3 +11,12 @@ add_executable(png_plot_test png_plot_test.cpp)
 target_link_libraries(png_plot_test PRIVATE m3_plots GTest::gtest GTest::gtest_main m3_warnings)
 gtest_discover_tests(png_plot_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
                      ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# m3ctl simulate's record (issue 8): refusals, locking, planted links, signals, record rate.
+add_executable(m3ctl_records_test m3ctl_records_test.cpp)
+target_link_libraries(m3ctl_records_test PRIVATE m3_records GTest::gtest GTest::gtest_main
+                                                 nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(m3ctl_records_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>")
+add_dependencies(m3ctl_records_test m3ctl)
+gtest_discover_tests(m3ctl_records_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app TIMEOUT 180
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
