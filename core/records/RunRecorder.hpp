@@ -12,8 +12,8 @@
 // WAL into the database (wal_checkpoint(TRUNCATE)) and returns it to journal_mode DELETE: a
 // closed record is the one file, with no -wal or -shm beside it, readable where it is copied.
 //
-// Size: at full rate a record grows by about 360 MB per hour of a 330 Hz loop (measurements,
-// errors and leg setpoints every cycle). RunRecorderOptions::recordRateHz keeps those three
+// Size: at full rate a record grows by about 356 MB per hour of a 330 Hz loop (measured, 99 kB
+// per second: measurements, errors and leg setpoints every cycle, about 300 bytes a cycle). RunRecorderOptions::recordRateHz keeps those three
 // streams at a lower rate; winch orders, plans, waits, events and loop timing stay in full.
 //
 // Schema (version kSchemaVersion; times are controller time in s unless said otherwise;

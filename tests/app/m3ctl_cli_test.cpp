@@ -97,7 +97,8 @@ TEST(M3ctl, CatenaryRefusesACableThatCannotReach) {
 
 TEST(M3ctl, SimulateWritesSummaryRecordAndPlots) {
     const std::string dir = ::testing::TempDir() + "sim_" + std::to_string(getpid());
-    const CliRun run = m3ctl("simulate --scenario hold --hold-duration 5 --out " + dir);
+    // --overwrite: a directory left by an earlier test run with the same pid is refused.
+    const CliRun run = m3ctl("simulate --scenario hold --hold-duration 5 --overwrite --out " + dir);
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const auto j = run.json();
     for (const char* key : {"cabin_error_mm", "feed_error_mm", "feed_orientation_error_arcmin",
@@ -117,7 +118,8 @@ TEST(M3ctl, SimulateWritesSummaryRecordAndPlots) {
 
 TEST(M3ctl, SimulateTakesTheRampAndRefusesANegativeOne) {
     const std::string dir = ::testing::TempDir() + "ramp_" + std::to_string(getpid());
-    const CliRun run = m3ctl("simulate --scenario hold --hold-duration 2 --ramp 3.5 --out " + dir);
+    const CliRun run =
+        m3ctl("simulate --scenario hold --hold-duration 2 --ramp 3.5 --overwrite --out " + dir);
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_EQ(run.json()["ramp_s"].get<double>(), 3.5);
     const CliRun bad = m3ctl("simulate --scenario hold --ramp -1 --out " + dir);
