@@ -13,8 +13,9 @@
 // closed record is the one file, with no -wal or -shm beside it, readable where it is copied.
 //
 // Size: at full rate a record grows by about 356 MB per hour of a 330 Hz loop (measured, 99 kB
-// per second: measurements, errors and leg setpoints every cycle, about 300 bytes a cycle). RunRecorderOptions::recordRateHz keeps those three
-// streams at a lower rate; winch orders, plans, waits, events and loop timing stay in full.
+// per second: measurements, errors and leg setpoints every cycle, about 300 bytes a cycle).
+// RunRecorderOptions::recordRateHz keeps those three streams at a lower rate; winch orders, plans,
+// waits, events and loop timing stay in full.
 //
 // Schema (version kSchemaVersion; times are controller time in s unless said otherwise;
 // axes numbered from 1; rows in insertion order = rowid order):
