@@ -85,7 +85,6 @@ Json summaryJson(const app::RunSummary& r) {
         {"outer_loop", r.outerLoop},
         {"ramp_s", r.rampS},
         {"final_state", r.finalState},
-        {"stop_reason", r.stopReason},
         {"cabin_error_mm", axes(r.cabinErrorMm)},
         {"feed_error_mm", axes(r.feedErrorMm)},
         {"feed_orientation_error_arcmin",
@@ -260,7 +259,7 @@ void addSimulateCommand(CLI::App& app, Context& context) {
             summary = session.run();
         }  // closes the record: end time, totals, the WAL folded in
         std::unique_ptr<app::RunSummary> other;
-        if (options.scenario == app::Scenario::PaperLine && summary.stopReason.empty()) {
+        if (options.scenario == app::Scenario::PaperLine && summary.stopSignal == 0) {
             // Fig. 8 compares the line with and without the preadjustment: run the other one.
             app::ScenarioOptions otherOptions = options;
             otherOptions.preadjust = !options.preadjust;
@@ -279,13 +278,13 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         records::writeFileAtomically(out->staged("summary.json"), json.dump(2) + '\n');
         out->publish();
         printJson(json);
-        const std::string stopReason = !summary.stopReason.empty()
-                                           ? summary.stopReason
-                                           : (other ? other->stopReason : std::string());
-        if (!stopReason.empty())
-            throw StoppedError(
-                gStopSignal.load(),
-                stopReason + ": the machine e-stopped, the record closed in " + args->outDir);
+        const app::RunSummary* signalled =
+            summary.stopSignal != 0 ? &summary : (other && other->stopSignal != 0 ? other.get() : nullptr);
+        if (signalled != nullptr)
+            throw StoppedError(gStopSignal.load(), signalled->stopReason +
+                                                       ": the machine e-stopped, the record "
+                                                       "closed in " +
+                                                       args->outDir);
         if (!summary.completed)
             throw RefusedError("scenario did not complete: final state " + summary.finalState +
                                ": " + summary.stopReason);

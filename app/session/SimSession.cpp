@@ -530,6 +530,7 @@ RunSummary SimSession::run() {
         if (recorder_) recorder_->flush();
         RunSummary summary = summarise(wall());
         summary.stopReason = stopReason;
+        summary.stopSignal = options_.stopSignal ? options_.stopSignal->load() : 0;
         return summary;
     };
     std::string reason;

@@ -81,11 +81,12 @@ struct RunSummary {
     bool outerLoop = false;
     double rampS = 0.0;      ///< the smooth start and stop the run used
     bool completed = false;  ///< the path's end was reached
-    std::string stopReason;  ///< e.g. "stopped by SIGTERM" (stopSignal); "" otherwise
     std::string finalState;
-    /// Why the run ended short of the path's end (the supervisor's stop reason); empty when
+    /// Why the run ended short of the path's end: "stopped by SIGTERM" (stopSignal), the
+    /// supervisor's stop reason (a fault, a hold nobody resumed), the time limit; "" when
     /// completed.
     std::string stopReason;
+    int stopSignal = 0;  ///< the signal that stopped the run (0: none)
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     std::array<AxisStats, 3> cabinErrorMm{};
     std::array<AxisStats, 3> feedErrorMm{};

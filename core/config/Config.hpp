@@ -118,7 +118,7 @@ struct SupervisionConfig {
     /// How fast that disagreement may change (model error along the path, wind), judged over
     /// trackerDeviationWindowS.
     double trackerMaxDeviationRateMPerS = 0.0005;
-    double trackerDeviationWindowS = 2.0;
+    double trackerDeviationWindowS = 4.0;
 };
 
 /// Which implementation serves a device (DESIGN §4): the simulators are the default.

@@ -44,7 +44,7 @@ struct SafetyLimits {
     double trackerMaxDeviationM = 0.08;
     double trackerMaxDeviationRad = 0.1;
     double trackerMaxDeviationRateMPerS = 0.0005;
-    double trackerDeviationWindowS = 2.0;
+    double trackerDeviationWindowS = 4.0;
     /// This many consecutive identical samples (new sequence number, same pose to the bit)
     /// mean the tracker's output is frozen: with 5 µm of noise two real samples never agree.
     int trackerFrozenSamples = 10;

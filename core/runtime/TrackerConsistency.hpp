@@ -10,12 +10,12 @@
 //   change: the deviation, low-passed at kFilterHz, moving by more than
 //           trackerMaxDeviationRateMPerS x trackerDeviationWindowS within one window.
 // What one tracker can and cannot see, at the field model's defaults (80 mm, 0.5 mm/s over
-// 2 s): a step in the tracker's data larger than the estimator's jump limit (2 mm) is
-// rejected sample by sample (CabinEstimator) and never followed; a drift faster than about
-// 0.5 mm/s is seen within about a window (a 1 mm/s drift in 1.4 s, 1.4 mm); a slower drift,
-// or a step below 2 mm, is indistinguishable from the cabin's own deviation until the total
-// passes 80 mm, and the compensation passes it to the feed. Closing that gap takes a second,
-// independent measurement of the cabin or the feed.
+// 4 s): a step in the tracker's data larger than the estimator's jump limit (2 mm) is
+// rejected sample by sample (CabinEstimator) and never followed; a drift faster than 0.5 mm/s
+// is seen once it has moved the deviation by 2 mm within the window (a 1 mm/s drift after
+// about 2 s); a slower drift, or a step below 2 mm, is indistinguishable from the cabin's own
+// deviation until the total passes 80 mm, and the compensation passes it to the feed. Closing
+// that gap takes a second, independent measurement of the cabin or the feed.
 // A disagreement, once seen, stands until reset(): a tracker that was seen to lie is not
 // trusted again because its data look steady (a bias step passes the change test once it has
 // left the window), so the machine stays held until the operator aborts or homes.

@@ -159,9 +159,13 @@ supervision:
   tracker_max_deviation_m: 0.08
   tracker_max_deviation_rad: 0.1
   # estimate: that deviation changes with the cabin's place on the path, 5 cm over the
-  # 1257 s arc (0.04 mm/s), and with the wind; 0.5 mm/s over 2 s is 12x the former.
+  # 1257 s arc (0.04 mm/s), with the wind, and when the platform moves its own weight: measured
+  # on the simulated plant, its largest change within 4 s is 0.05 mm with the preadjustment,
+  # 0.19 mm in 8 m/s wind, 1.2 mm when the platform takes up the line's 11 mm initial error at
+  # full speed (no preadjustment). 0.5 mm/s over 4 s (2 mm) clears all of them; a drift
+  # faster than 0.5 mm/s is seen, a 1 mm/s drift after about 2 s.
   tracker_max_deviation_rate_m_per_s: 0.0005
-  tracker_deviation_window_s: 2.0
+  tracker_deviation_window_s: 4.0
 
 # Optional section: which implementation serves each device (simulator or hardware; the
 # simulators are the default) and the devices' own parameters. Defaults of Config.hpp.
