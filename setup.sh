@@ -4,6 +4,8 @@
 #   ./setup.sh run [ARGS...]   build, then start the main program on the simulators (default)
 #   ./setup.sh test            build, then run the whole test suite headless (ctest)
 #   ./setup.sh build           build only
+#   ./setup.sh tsan            build the concurrency tests (planner worker, SPSC ring, recorder
+#                              queues) with ThreadSanitizer in build-tsan and run them
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -43,10 +45,17 @@ case "$mode" in
     export QT_QPA_PLATFORM=offscreen
     ctest --preset default --timeout 600 "$@"
     ;;
+  tsan)
+    install_missing
+    cmake --preset tsan >/dev/null
+    cmake --build --preset tsan
+    # The name filter is the tsan test preset's; halt on the first report, fail the run.
+    ctest --preset tsan --timeout 900 "$@"
+    ;;
   run)
     build
     mkdir -p out
     exec ./build/app/m3ctl simulate --scenario paper-arc --out out/paper-arc "$@"
     ;;
-  *) echo "usage: $0 {run|test|build}" >&2; exit 2 ;;
+  *) echo "usage: $0 {run|test|build|tsan}" >&2; exit 2 ;;
 esac

@@ -11,9 +11,15 @@ add_library(m3_session STATIC session/SimSession.cpp)
 target_include_directories(m3_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_session PUBLIC core drivers PRIVATE m3_warnings)
 
-# m3ctl: the scriptable command-line tool. One file per command; main.cpp wires them.
+# m3ctl: the scriptable command-line tool. One file per command, registered at static
+# initialisation (an OBJECT library keeps every registration: a static library would drop the
+# unreferenced ones); Run.cpp wires them, main.cpp calls it. Tests link the same objects to run
+# the command line in-process.
 file(GLOB m3ctl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/m3ctl/*.cpp)
-add_executable(m3ctl ${m3ctl_sources})
-target_link_libraries(m3ctl PRIVATE core drivers m3_session m3_plots CLI11::CLI11 nlohmann_json::nlohmann_json m3_warnings)
-target_compile_definitions(m3ctl PRIVATE M3_DEFAULT_CONFIG="resources/config/fast50m.yaml"
-                                         M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+list(REMOVE_ITEM m3ctl_sources ${CMAKE_CURRENT_SOURCE_DIR}/m3ctl/main.cpp)
+add_library(m3ctl_commands OBJECT ${m3ctl_sources})
+target_link_libraries(m3ctl_commands PUBLIC core drivers m3_session m3_plots CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE m3_warnings)
+target_compile_definitions(m3ctl_commands PRIVATE M3_DEFAULT_CONFIG="resources/config/fast50m.yaml"
+                                                  M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(m3ctl m3ctl/main.cpp)
+target_link_libraries(m3ctl PRIVATE m3ctl_commands m3_warnings)

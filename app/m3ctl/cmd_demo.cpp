@@ -22,7 +22,7 @@ void addDemoCommand(CLI::App& app, Context& context) {
     CLI::App* cmd = app.add_subcommand(
         "demo", "plan the paper's arc through 5 mm via points and summarise it (JSON)");
     cmd->add_option("--spacing", *spacingM, "via-point spacing along the path (m)")
-        ->check(CLI::Range(0.001, 1.0))
+        ->check(finiteIn(closedRange(0.001, 1.0)))
         ->capture_default_str();
     cmd->callback([spacingM, &context] {
         const Config& config = context.config();

@@ -19,12 +19,16 @@ void addFeedFrameCommand(CLI::App& app, Context& context) {
                            "feed orientation (z towards the reflector centre, x = Y2 x z) and the "
                            "platform pose in the local frame for a cabin pose");
     cmd->add_option("--cabin-pose", args->cabinPose, "cabin pose X,Y,Z,psi,phi,theta (m, deg)")
-        ->required();
+        ->required()
+        ->check(numberList(poseRanges(), {"X", "Y", "Z", "psi", "phi", "theta"}));
     cmd->add_option("--feed-position", args->feedPosition, "feed position x,y,z, global (m)")
-        ->required();
+        ->required()
+        ->check(numberList({kPositionM, kPositionM, kPositionM}, {"x", "y", "z"}));
     cmd->callback([args, &context] {
-        const Vec6 cabinPose = poseFromDeg(parseNumberList(args->cabinPose, 6, "--cabin-pose"));
-        const std::vector<double> p = parseNumberList(args->feedPosition, 3, "--feed-position");
+        const Vec6 cabinPose =
+            poseFromDeg(parseNumberList(args->cabinPose, 6, "--cabin-pose", poseRanges()));
+        const std::vector<double> p = parseNumberList(args->feedPosition, 3, "--feed-position",
+                                                      {kPositionM, kPositionM, kPositionM});
         const Vec3 feedPosition(p[0], p[1], p[2]);
         const Config& config = context.config();
         if ((config.reflector.centreM - feedPosition).norm() == 0.0)

@@ -7,10 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
-#include <sstream>
 
 #include "app/m3ctl/Command.hpp"
+#include "core/config/NumberText.hpp"
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
 #include "core/stewart/StewartKinematics.hpp"
@@ -25,7 +26,7 @@ struct PlantArgs {
     double durationS = 0.0;
     double windMPerS = 0.0;
     double windAzimuthDeg = 0.0;
-    std::int64_t seed = 1;
+    std::uint64_t seed = 1;
     std::string stepCable;
     double rateHz = 100.0;
     std::string out;
@@ -48,42 +49,50 @@ void writeRow(std::ostream& csv, const sim::PlantSnapshot& s) {
     csv << '\n';
 }
 
+/// Cable index 0..5 (whole, checked in the callback) and a step within +-1 m.
+const std::vector<NumberRange> kStepRanges{closedRange(0.0, kCableCount - 1),
+                                           closedRange(-1.0, 1.0)};
+
 void addPlantCommand(CLI::App& app, Context& context) {
     auto args = std::make_shared<PlantArgs>();
     CLI::App* cmd = app.add_subcommand(
         "plant",
         "run the physics plant (the simulated machine, with its own errors) open loop from rest "
         "at the zenith pose and write its time series as CSV");
-    cmd->add_option("--duration", args->durationS, "simulated time (s)")->required();
-    cmd->add_option("--wind", args->windMPerS, "mean wind speed (m/s), 15 % turbulence");
+    cmd->add_option("--duration", args->durationS, "simulated time (s)")
+        ->required()
+        ->check(finiteIn(positiveUpTo(1e5)));
+    cmd->add_option("--wind", args->windMPerS, "mean wind speed (m/s), 15 % turbulence")
+        ->check(finiteIn(closedRange(0.0, 60.0)));
     cmd->add_option("--wind-azimuth", args->windAzimuthDeg,
-                    "azimuth the wind blows towards (deg from global X)");
+                    "azimuth the wind blows towards (deg from global X)")
+        ->check(finiteIn(kAngleDeg));
     cmd->add_option("--seed", args->seed, "the machine's errors (0: exactly the nominal machine)")
+        ->transform(seedNumber())
         ->capture_default_str();
     cmd->add_option("--step-cable", args->stepCable,
                     "I,DELTA_M: pay out cable I (0..5) by DELTA_M metres at t = 1 s "
-                    "(negative: haul in)");
-    cmd->add_option("--rate", args->rateHz, "samples per second in the CSV")->capture_default_str();
+                    "(negative: haul in)")
+        ->check(numberList(kStepRanges, {"I", "DELTA_M"}));
+    // The upper bound (the plant's own rate) is checked once the settings are known.
+    cmd->add_option("--rate", args->rateHz, "samples per second in the CSV")
+        ->check(finiteIn(openRange(0.0, std::numeric_limits<double>::infinity())))
+        ->capture_default_str();
     cmd->add_option("--out", args->out, "CSV file to write")->required();
     cmd->callback([args, &context] {
-        const double durationS = requireFinite(args->durationS, "--duration");
-        if (!(durationS > 0.0) || durationS > 1e5)
-            throw UsageError("--duration: must be in (0, 100000] s");
-        const double windMPerS = requireFinite(args->windMPerS, "--wind");
-        if (windMPerS < 0.0 || windMPerS > 60.0) throw UsageError("--wind: must be in [0, 60] m/s");
-        const double windAzimuthDeg = requireFinite(args->windAzimuthDeg, "--wind-azimuth");
-        if (args->seed < 0) throw UsageError("--seed: must be 0 or positive");
-        const double rateHz = requireFinite(args->rateHz, "--rate");
+        const double durationS = args->durationS;
+        const double windMPerS = args->windMPerS;
+        const double windAzimuthDeg = args->windAzimuthDeg;
+        const double rateHz = args->rateHz;
         int stepCable = -1;
         double stepM = 0.0;
         if (!args->stepCable.empty()) {
-            const std::vector<double> v = parseNumberList(args->stepCable, 2, "--step-cable");
-            if (v[0] != std::floor(v[0]) || v[0] < 0.0 || v[0] >= kCableCount)
-                throw UsageError("--step-cable: the cable index must be an integer 0..5");
+            const std::vector<double> v =
+                parseNumberList(args->stepCable, 2, "--step-cable", kStepRanges);
+            if (v[0] != std::floor(v[0]))
+                throw UsageError("--step-cable: the cable index must be a whole number 0..5");
             stepCable = static_cast<int>(v[0]);
             stepM = v[1];
-            if (std::abs(stepM) > 1.0)
-                throw UsageError("--step-cable: the step must be within +-1 m");
             if (durationS <= 1.0)
                 throw UsageError(
                     "--step-cable: the step comes at t = 1 s; --duration must exceed 1");
@@ -104,19 +113,14 @@ void addPlantCommand(CLI::App& app, Context& context) {
         const std::string problem = settings.validate();
         if (!problem.empty()) throw UsageError(problem);
         const double stepS = settings.timing.stepS;
-        if (!(rateHz > 0.0) || rateHz > 1.0 / stepS) {
-            std::ostringstream message;
-            message << "--rate: must be in (0, " << 1.0 / stepS << "] Hz (the plant steps every "
-                    << stepS << " s)";
-            throw UsageError(message.str());
-        }
+        requireInRange(rateHz, "--rate", positiveUpTo(1.0 / stepS),
+                       "the plant steps every " + formatNumber(stepS) + " s");
 
         std::ofstream csv(args->out);
         if (!csv) throw UsageError("--out: cannot write '" + args->out + "'");
         csv.precision(10);
 
-        sim::Plant plant(
-            sim::PlantParameters::draw(config, settings, static_cast<std::uint64_t>(args->seed)));
+        sim::Plant plant(sim::PlantParameters::draw(config, settings, args->seed));
         const StewartGeometry& geometry = plant.stewartGeometry();
         const Vec6 homeLegs = inverseKinematics(geometry, geometry.homePose);
         const sim::PlantSettleResult settled = plant.settle(lengths, homeLegs, planned);

@@ -20,9 +20,15 @@ struct PreadjustArgs {
 };
 
 constexpr double kMaxSamples = 1e6;
+constexpr double kMaxDurationS = 1e6;  // eleven days: longer than any move
+
+/// P0,R0 in their own units: any finite numbers (a difference that overflows is refused with
+/// the result, exit code 4).
+const std::vector<NumberRange> kSixVector(6, anyFinite());
+const std::vector<std::string> kSixNames{"p1", "p2", "p3", "r1", "r2", "r3"};
 
 Vec6 sixVector(const std::string& text, const char* name) {
-    const std::vector<double> v = parseNumberList(text, 6, name);
+    const std::vector<double> v = parseNumberList(text, 6, name, kSixVector);
     Vec6 out;
     for (int i = 0; i < 6; ++i) out[i] = v[static_cast<std::size_t>(i)];
     return out;
@@ -34,22 +40,34 @@ void addPreadjustCommand(CLI::App& app, Context& /*context*/) {
         "preadjust",
         "trapezoidal preadjustment from L X0 to L X1 (eqs. 6-10); six-vectors in "
         "their own units (e.g. mm and deg), outputs in those units per second");
-    cmd->add_option("--from", args->from, "start P0,R0 (six values)")->required();
-    cmd->add_option("--to", args->to, "end P1,R1 (six values)")->required();
-    cmd->add_option("--duration", args->durationS, "total time t_f (s)")->required();
-    cmd->add_option("--lambda1", args->lambda1, "translation lambda1 in (0, 1)")->required();
-    cmd->add_option("--lambda2", args->lambda2, "rotation lambda2 in (0, 1)")->required();
+    cmd->add_option("--from", args->from, "start P0,R0 (six values)")
+        ->required()
+        ->check(numberList(kSixVector, kSixNames));
+    cmd->add_option("--to", args->to, "end P1,R1 (six values)")
+        ->required()
+        ->check(numberList(kSixVector, kSixNames));
+    cmd->add_option("--duration", args->durationS, "total time t_f (s)")
+        ->required()
+        ->check(finiteIn(positiveUpTo(kMaxDurationS)));
+    cmd->add_option("--lambda1", args->lambda1, "translation lambda1 in (0, 1)")
+        ->required()
+        ->check(finiteIn(openRange(0.0, 1.0)));
+    cmd->add_option("--lambda2", args->lambda2, "rotation lambda2 in (0, 1)")
+        ->required()
+        ->check(finiteIn(openRange(0.0, 1.0)));
     cmd->add_option("--shape", args->shape,
                     "trapezoid (the paper's, default) or s-curve (jerk-limited, same timing)")
         ->check(CLI::IsMember({"trapezoid", "s-curve"}));
-    CLI::Option* dtOption = cmd->add_option("--dt", args->dtS, "sample step (s), default t_f/100");
+    CLI::Option* dtOption =
+        cmd->add_option("--dt", args->dtS, "sample step (s), default t_f/100; at most 1e6 samples")
+            ->check(finiteIn(positiveUpTo(kMaxDurationS)));
     cmd->callback([args, dtOption] {
         PreadjustInput input;
         input.from = sixVector(args->from, "--from");
         input.to = sixVector(args->to, "--to");
-        input.durationS = requireFinite(args->durationS, "--duration");
-        input.lambdaTranslation = requireFinite(args->lambda1, "--lambda1");
-        input.lambdaRotation = requireFinite(args->lambda2, "--lambda2");
+        input.durationS = args->durationS;
+        input.lambdaTranslation = args->lambda1;
+        input.lambdaRotation = args->lambda2;
         input.shape = args->shape == "s-curve" ? PreadjustShape::SCurve : PreadjustShape::Trapezoid;
         PreadjustProfile profile;
         switch (profile.plan(input)) {
@@ -66,9 +84,8 @@ void addPreadjustCommand(CLI::App& app, Context& /*context*/) {
             case PreadjustStatus::NonFiniteInput:
                 throw UsageError("--from/--to: values must be finite");
         }
-        const double dt =
-            dtOption->count() > 0 ? requireFinite(args->dtS, "--dt") : input.durationS / 100.0;
-        if (!(dt > 0.0)) throw UsageError("--dt: must be positive");
+        const double dt = dtOption->count() > 0 ? args->dtS : input.durationS / 100.0;
+        if (!(dt > 0.0)) throw UsageError("--dt: t_f / 100 is too small to step by");
         if (input.durationS / dt > kMaxSamples)
             throw UsageError("--dt: more than a million samples; choose a larger step");
 

@@ -7,6 +7,7 @@
 #include "app/m3ctl/Command.hpp"
 #include "app/plots/PngPlot.hpp"
 #include "app/session/SimSession.hpp"
+#include "core/config/NumberText.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 
 namespace m3::cli {
@@ -124,6 +125,8 @@ void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
     }
 }
 
+const std::vector<NumberRange> kDelayRanges(2, closedRange(0.0, 60.0));
+
 void addSimulateCommand(CLI::App& app, Context& context) {
     auto args = std::make_shared<SimulateArgs>();
     CLI::App* cmd = app.add_subcommand(
@@ -132,12 +135,15 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         ->required()
         ->check(CLI::IsMember({"paper-arc", "paper-line", "hold"}));
     CLI::Option* wind = cmd->add_option("--wind", args->windMPerS, "mean wind speed (m/s)")
-                            ->check(CLI::Range(0.0, 30.0));
+                            ->check(finiteIn(closedRange(0.0, 30.0)));
     cmd->add_option("--seed", args->seed, "seed of the plant's differences and noise")
+        ->transform(seedNumber())
         ->capture_default_str();
     cmd->add_flag("--no-preadjust", args->noPreadjust, "start tracking without the preadjustment");
     cmd->add_option("--planner-delay", args->plannerDelay,
-                    "MIN_S,MAX_S: delay each coarse step's planning at random");
+                    "MIN_S,MAX_S: delay each coarse step's planning at random, "
+                    "0 <= MIN <= MAX <= 60 s")
+        ->check(numberList(kDelayRanges, {"MIN_S", "MAX_S"}));
     cmd->add_option("--out", args->outDir, "output directory")->required();
     cmd->add_flag("--outer-loop", args->outerLoop,
                   "beyond the paper: correct the cable lengths from the tracker (off: open loop)");
@@ -146,10 +152,10 @@ void addSimulateCommand(CLI::App& app, Context& context) {
     cmd->add_option("--ramp", args->rampS,
                     "smooth start and stop: seconds over which the feed reaches its speed "
                     "(0: the paper's start at full speed)")
-        ->check(CLI::Range(0.0, 60.0))
+        ->check(finiteIn(closedRange(0.0, 60.0)))
         ->capture_default_str();
     cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long to keep station (s)")
-        ->check(CLI::Range(1.0, 86400.0))
+        ->check(finiteIn(closedRange(1.0, 86400.0)))
         ->capture_default_str();
     cmd->callback([args, wind, &context] {
         const Config& config = context.config();
@@ -158,18 +164,20 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         app::parseScenario(args->scenario, options.scenario);
         if (wind->count() > 0) {
             options.hasWind = true;
-            options.windMPerS = requireFinite(args->windMPerS, "--wind");
+            options.windMPerS = args->windMPerS;
         }
         options.seed = args->seed;
         options.preadjust = !args->noPreadjust;
         options.realTime = args->realTime;
         options.outerLoop = args->outerLoop;
         options.holdDurationS = args->holdS;
-        options.rampS = requireFinite(args->rampS, "--ramp");
+        options.rampS = args->rampS;
         if (!args->plannerDelay.empty()) {
-            const std::vector<double> d = parseNumberList(args->plannerDelay, 2, "--planner-delay");
-            if (d[0] < 0.0 || d[1] < d[0] || d[1] > 60.0)
-                throw UsageError("--planner-delay: need 0 <= MIN <= MAX <= 60 s");
+            const std::vector<double> d =
+                parseNumberList(args->plannerDelay, 2, "--planner-delay", kDelayRanges);
+            if (d[1] < d[0])
+                throw UsageError("--planner-delay: MAX " + formatNumber(d[1]) + " is below MIN " +
+                                 formatNumber(d[0]) + " (allowed: 0 <= MIN <= MAX <= 60 s)");
             options.plannerDelayMinS = d[0];
             options.plannerDelayMaxS = d[1];
         }
@@ -192,6 +200,7 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         }
         Json json = summaryJson(summary);
         if (other) json["other_preadjust_variant"] = summaryJson(*other);
+        requireFiniteResult(json);  // before anything is written
         std::ofstream(dir / "summary.json") << json.dump(2) << '\n';
         const app::RunSummary* with = options.preadjust ? &summary : other.get();
         const app::RunSummary* without = options.preadjust ? other.get() : &summary;

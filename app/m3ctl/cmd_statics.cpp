@@ -61,9 +61,11 @@ void addStaticsCommand(CLI::App& app, Context& context) {
         "statics",
         "cable tensions, cabin-end vertical forces and unstretched lengths that hold the cabin "
         "at a pose (exact elastic catenaries), with cond(A) and feasibility");
-    cmd->add_option("--pose", *poseText, "cabin pose X,Y,Z,psi,phi,theta (m, deg)")->required();
+    cmd->add_option("--pose", *poseText, "cabin pose X,Y,Z,psi,phi,theta (m, deg)")
+        ->required()
+        ->check(numberList(poseRanges(), {"X", "Y", "Z", "psi", "phi", "theta"}));
     cmd->callback([poseText, &context] {
-        const Vec6 pose = poseFromDeg(parseNumberList(*poseText, 6, "--pose"));
+        const Vec6 pose = poseFromDeg(parseNumberList(*poseText, 6, "--pose", poseRanges()));
         const Config& config = context.config();
         const CabinStatics statics(config);
         const StaticsResult r = statics.solve(pose);

@@ -14,9 +14,10 @@ void addStewartIkCommand(CLI::App& app, Context& context) {
     CLI::App* cmd = app.add_subcommand(
         "stewart-ik", "leg lengths (joint to joint) for a platform pose, with the limit checks");
     cmd->add_option("--pose", *poseText, "platform pose x,y,z,a,b,c in the local frame (m, deg)")
-        ->required();
+        ->required()
+        ->check(numberList(poseRanges(), poseNames()));
     cmd->callback([poseText, &context] {
-        const Vec6 pose = poseFromDeg(parseNumberList(*poseText, 6, "--pose"));
+        const Vec6 pose = poseFromDeg(parseNumberList(*poseText, 6, "--pose", poseRanges()));
         const StewartGeometry geometry = StewartGeometry::fromConfig(context.config().stewart);
         const StewartLimitReport report = checkStewartLimits(geometry, pose);
         Json violations = Json::array();
@@ -36,9 +37,13 @@ void addStewartFkCommand(CLI::App& app, Context& context) {
     auto legsText = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand(
         "stewart-fk", "platform pose from six leg lengths (Newton from the home pose)");
-    cmd->add_option("--legs", *legsText, "leg lengths l1,...,l6, joint to joint (m)")->required();
-    cmd->callback([legsText, &context] {
-        const std::vector<double> values = parseNumberList(*legsText, 6, "--legs");
+    // As long as the configuration lets a leg be (stewart.leg_max_m ≤ 300 m).
+    const std::vector<NumberRange> legRanges(kLegCount, positiveUpTo(300.0));
+    cmd->add_option("--legs", *legsText, "leg lengths l1,...,l6, joint to joint (m)")
+        ->required()
+        ->check(numberList(legRanges, {"l1", "l2", "l3", "l4", "l5", "l6"}));
+    cmd->callback([legsText, legRanges, &context] {
+        const std::vector<double> values = parseNumberList(*legsText, 6, "--legs", legRanges);
         Vec6 legs;
         for (int i = 0; i < kLegCount; ++i) legs[i] = values[static_cast<std::size_t>(i)];
         if ((legs.array() <= 0.0).any()) throw UsageError("--legs: lengths must be positive");
@@ -48,10 +53,10 @@ void addStewartFkCommand(CLI::App& app, Context& context) {
         if (fk.status == StewartFkResult::Status::InvalidInput)
             throw UsageError("--legs: not a valid set of leg lengths");
         if (fk.status != StewartFkResult::Status::Ok)
-            throw std::runtime_error("stewart-fk: no convergence from the home pose after " +
-                                     std::to_string(fk.iterations) + " iterations (residual " +
-                                     std::to_string(fk.residualM) +
-                                     " m); the lengths may be unreachable");
+            throw RefusedError("stewart-fk: no convergence from the home pose after " +
+                               std::to_string(fk.iterations) + " iterations (residual " +
+                               std::to_string(fk.residualM) +
+                               " m); the lengths may be unreachable");
         printJson({{"pose", poseToJsonDeg(fk.pose)},
                    {"iterations", fk.iterations},
                    {"residual_m", fk.residualM}});

@@ -147,13 +147,13 @@ void addWorkspaceCommand(CLI::App& app, Context& context) {
     CLI::App* cmd = app.add_subcommand(
         "workspace", "feasibility map of the configured workspace (focal surface, paper's paths)");
     cmd->add_option("--zenith-step", args->zenithStepDeg, "focal-surface ring spacing (deg)")
-        ->check(CLI::Range(1.0, 40.0))
+        ->check(finiteIn(closedRange(1.0, 40.0)))
         ->capture_default_str();
     cmd->add_option("--azimuth-step", args->azimuthStepDeg, "azimuth spacing on each ring (deg)")
-        ->check(CLI::Range(5.0, 120.0))
+        ->check(finiteIn(closedRange(5.0, 120.0)))
         ->capture_default_str();
     cmd->add_option("--path-spacing", args->pathSpacingM, "spacing along the paper's paths (m)")
-        ->check(CLI::Range(0.005, 2.0))
+        ->check(finiteIn(closedRange(0.005, 2.0)))
         ->capture_default_str();
     cmd->add_flag("--search-anchors", args->searchAnchors,
                   "search the mirror-symmetric anchor-layout family and rank the layouts");

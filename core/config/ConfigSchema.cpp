@@ -14,8 +14,15 @@ bool Range::contains(double value) const {
 }
 
 std::string Range::describe() const {
-    return std::string(loBound == Bound::Inclusive ? "≥ " : "> ") + formatNumber(lo) + " and " +
-           (hiBound == Bound::Inclusive ? "≤ " : "< ") + formatNumber(hi);
+    const std::string lower = (loBound == Bound::Inclusive ? "≥ " : "> ") + formatNumber(lo);
+    const std::string upper = (hiBound == Bound::Inclusive ? "≤ " : "< ") + formatNumber(hi);
+    // An infinite bound is no bound: numbers must be finite anyway.
+    const bool lowerBound = !std::isinf(lo);
+    const bool upperBound = !std::isinf(hi);
+    if (lowerBound && upperBound) return lower + " and " + upper;
+    if (lowerBound) return "finite, " + lower;
+    if (upperBound) return "finite, " + upper;
+    return "any finite number";
 }
 
 bool SectionSpec::required() const {

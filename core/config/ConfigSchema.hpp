@@ -21,7 +21,7 @@ struct Range {
     Bound hiBound = Bound::Inclusive;
 
     bool contains(double value) const;
-    /// e.g. "> 0 and ≤ 100".
+    /// e.g. "> 0 and ≤ 100"; an infinite bound is left out ("finite, ≥ 0", "any finite number").
     std::string describe() const;
 };
 

@@ -1,11 +1,12 @@
 #include "core/config/StrictYaml.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "core/config/NumberText.hpp"
 
@@ -63,7 +64,107 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+namespace {
+
+std::string hexByte(unsigned char byte) {
+    static const char* const kDigits = "0123456789abcdef";
+    return std::string("0x") + kDigits[byte >> 4] + kDigits[byte & 0xf];
+}
+
+/// The problem of the character starting at text[i] ("" when it is good) and its length.
+std::string characterProblem(std::string_view text, std::size_t i, std::size_t& length) {
+    const auto at = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = at(i);
+    length = 1;
+    if (lead < 0x80) {
+        if ((lead < 0x20 && lead != '\t' && lead != '\n' && lead != '\r') || lead == 0x7f) {
+            return "control character " + hexByte(lead) +
+                   " (only tab, line feed and carriage return may appear)";
+        }
+        return "";
+    }
+    // Unicode 15, table 3-7: the well-formed byte sequences. `lo`..`hi` bound the second byte
+    // (the leads E0, ED, F0, F4 narrow it against overlong forms, surrogates and > U+10FFFF).
+    std::size_t size = 0;
+    unsigned char lo = 0x80;
+    unsigned char hi = 0xbf;
+    if (lead >= 0xc2 && lead <= 0xdf) {
+        size = 2;
+    } else if (lead >= 0xe0 && lead <= 0xef) {
+        size = 3;
+        if (lead == 0xe0) lo = 0xa0;
+        if (lead == 0xed) hi = 0x9f;
+    } else if (lead >= 0xf0 && lead <= 0xf4) {
+        size = 4;
+        if (lead == 0xf0) lo = 0x90;
+        if (lead == 0xf4) hi = 0x8f;
+    } else if (lead >= 0x80 && lead <= 0xbf) {
+        return "byte " + hexByte(lead) + " continues a UTF-8 character that did not start";
+    } else {
+        return "byte " + hexByte(lead) + " never occurs in UTF-8";
+    }
+    for (std::size_t k = 1; k < size; ++k) {
+        if (i + k >= text.size()) {
+            return "the UTF-8 character starting with byte " + hexByte(lead) +
+                   " is cut off by the end of the text";
+        }
+        const unsigned char next = at(i + k);
+        const unsigned char min = k == 1 ? lo : 0x80;
+        const unsigned char max = k == 1 ? hi : 0xbf;
+        if (next < min || next > max) {
+            const bool continuation = next >= 0x80 && next <= 0xbf;
+            return "byte " + hexByte(next) + " after " + hexByte(lead) +
+                   (continuation && k == 1 ? " makes an overlong form, a surrogate or a code "
+                                             "point beyond U+10FFFF"
+                                           : " does not continue the UTF-8 character");
+        }
+    }
+    length = size;
+    return "";
+}
+
+}  // namespace
+
+TextFault firstTextFault(std::string_view text) {
+    TextFault fault;
+    std::size_t lineStart = 0;
+    for (std::size_t i = 0; i < text.size();) {
+        std::size_t length = 1;
+        std::string problem = characterProblem(text, i, length);
+        if (!problem.empty()) {
+            fault.offset = i;
+            fault.column = i - lineStart + 1;
+            fault.problem = std::move(problem);
+            return fault;
+        }
+        if (text[i] == '\n') {
+            ++fault.line;
+            lineStart = i + 1;
+        }
+        i += length;
+    }
+    fault.line = 0;
+    return fault;
+}
+
+void checkConfigText(std::string_view text, const std::string& sourceName) {
+    if (text.size() > kMaxConfigTextBytes) {
+        throw ConfigError(
+            sourceName, 0, "",
+            "the text is " + std::to_string(text.size()) +
+                " bytes, more than a configuration may be" +
+                allowed("at most 4 MiB, " + std::to_string(kMaxConfigTextBytes) + " bytes"));
+    }
+    const TextFault fault = firstTextFault(text);
+    if (fault.problem.empty()) return;
+    throw ConfigError(sourceName, fault.line, "",
+                      "not valid text at column " + std::to_string(fault.column) +
+                          " (byte offset " + std::to_string(fault.offset) + "): " + fault.problem +
+                          allowed("UTF-8 text"));
+}
+
 YAML::Node loadSingleDocument(const std::string& yamlText, const std::string& sourceName) {
+    checkConfigText(yamlText, sourceName);
     std::vector<YAML::Node> documents;
     try {
         documents = YAML::LoadAll(yamlText);
@@ -82,20 +183,41 @@ YAML::Node loadSingleDocument(const std::string& yamlText, const std::string& so
     return documents.front();
 }
 
-std::string readConfigFile(const std::string& path) {
+std::string readConfigFile(const std::string& path, const std::string& kind) {
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(path, error);
     if (!std::filesystem::exists(status)) {
-        throw ConfigError(path, 0, "", "configuration file not found");
+        throw ConfigError(path, 0, "", kind + " not found");
     }
     if (!std::filesystem::is_regular_file(status)) {
         throw ConfigError(path, 0, "", "is not a regular file");
     }
+    const std::string limit =
+        allowed("at most 4 MiB, " + std::to_string(kMaxConfigTextBytes) + " bytes");
+    // The size first, so that a huge file is refused without reading it.
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error) throw ConfigError(path, 0, "", kind + " size cannot be read: " + error.message());
+    if (size > kMaxConfigTextBytes) {
+        throw ConfigError(path, 0, "",
+                          kind + " is " + std::to_string(size) + " bytes, too large" + limit);
+    }
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw ConfigError(path, 0, "", "configuration file cannot be opened for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    if (!in) throw ConfigError(path, 0, "", kind + " cannot be opened for reading");
+    // At most one byte beyond the limit, in case the file grew since its size was taken (or a
+    // file system reports no size, as /proc does).
+    std::string text;
+    std::array<char, 64 * 1024> chunk{};
+    while (text.size() <= kMaxConfigTextBytes && in) {
+        const std::size_t want = std::min(chunk.size(), kMaxConfigTextBytes + 1 - text.size());
+        in.read(chunk.data(), static_cast<std::streamsize>(want));
+        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    }
+    if (in.bad()) throw ConfigError(path, 0, "", kind + " cannot be read");
+    if (text.size() > kMaxConfigTextBytes) {
+        throw ConfigError(path, 0, "",
+                          kind + " is larger than the limit (it grew while it was read)" + limit);
+    }
+    return text;
 }
 
 void Reader::fail(int line, const std::string& field, const std::string& problem) const {

@@ -4,7 +4,9 @@
 // input with the same "file:line: field: problem (allowed: ...)" (ConfigError).
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/config/ConfigLoader.hpp"
@@ -26,12 +28,38 @@ struct MapEntry {
     YAML::Node value;
 };
 
-/// The one YAML document of a configuration text; throws ConfigError on a syntax error, on
-/// no document and on more than one.
+/// Largest configuration text accepted, 4 MiB. The shipped files are about 15 KiB, and
+/// yaml-cpp holds a node tree many times the size of its text: a file named by mistake (a log,
+/// a record, an image) would otherwise be read whole and parsed before any field could refuse
+/// it. 4 MiB leaves hundreds of times the room a real machine needs and parses in well under a
+/// second.
+inline constexpr std::size_t kMaxConfigTextBytes = std::size_t{4} << 20;
+
+/// Where a text stops being what a configuration may hold: valid UTF-8 (no overlong forms, no
+/// surrogates, nothing beyond U+10FFFF) without control characters other than tab, line feed
+/// and carriage return (YAML's printable set). Line and column are 1-based, the column counted
+/// in bytes from the start of the line; offset counts bytes from the start of the text.
+struct TextFault {
+    std::size_t offset = 0;
+    int line = 1;
+    std::size_t column = 1;
+    std::string problem;  ///< e.g. "byte 0xff cannot start a UTF-8 character"
+};
+/// The first fault of `text`, or an empty problem when there is none.
+TextFault firstTextFault(std::string_view text);
+
+/// Refuses (ConfigError) a text longer than kMaxConfigTextBytes, or with a TextFault, naming
+/// the line, the column and the byte offset.
+void checkConfigText(std::string_view text, const std::string& sourceName);
+
+/// The one YAML document of a configuration text; throws ConfigError on a text that
+/// checkConfigText refuses, on a syntax error, on no document and on more than one.
 YAML::Node loadSingleDocument(const std::string& yamlText, const std::string& sourceName);
 
-/// The file's text; throws ConfigError when it is missing, not a file or unreadable.
-std::string readConfigFile(const std::string& path);
+/// The file's text; throws ConfigError when it is missing, not a file, unreadable or larger
+/// than kMaxConfigTextBytes (the size is checked before reading, and at most one byte more
+/// than the limit is ever read). `kind` names the file in errors ("configuration file").
+std::string readConfigFile(const std::string& path, const std::string& kind = "configuration file");
 
 class Reader {
   public:

@@ -3,10 +3,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <string_view>
 
 #include "core/config/ConfigLoader.hpp"
@@ -166,14 +164,10 @@ std::vector<Vec3> loadWaypointFile(const std::string& path) {
         throw ConfigError(
             path, 0, "",
             "unknown waypoint file type '" + extension + "' (allowed: .csv, .yaml, .yml)");
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(file, error))
-        throw ConfigError(path, 0, "", "waypoint file not found or not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ConfigError(path, 0, "", "waypoint file cannot be opened for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return csv ? parseWaypointCsv(text.str(), path) : parseWaypointYaml(text.str(), path);
+    // Bounded like a configuration file (size checked before reading), and the same text rules.
+    const std::string text = strict_yaml::readConfigFile(path, "waypoint file");
+    if (csv) strict_yaml::checkConfigText(text, path);
+    return csv ? parseWaypointCsv(text, path) : parseWaypointYaml(text, path);
 }
 
 WaypointFeedPath loadWaypointFeedPath(const ReflectorConfig& reflector, const std::string& path) {

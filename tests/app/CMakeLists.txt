@@ -11,3 +11,22 @@ add_executable(png_plot_test png_plot_test.cpp)
 target_link_libraries(png_plot_test PRIVATE m3_plots GTest::gtest GTest::gtest_main m3_warnings)
 gtest_discover_tests(png_plot_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
                      ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# m3ctl's refusals of bad input (the real executable) and the seeded fuzzing of its option
+# parsing (in-process through the same m3ctl_commands objects, then the executable).
+add_executable(m3ctl_input_test m3ctl_input_test.cpp)
+target_link_libraries(m3ctl_input_test PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(m3ctl_input_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                    M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(m3ctl_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(m3ctl_input_test m3ctl)
+gtest_discover_tests(m3ctl_input_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(m3ctl_fuzz_test m3ctl_fuzz_test.cpp)
+target_link_libraries(m3ctl_fuzz_test PRIVATE m3ctl_commands GTest::gtest GTest::gtest_main m3_warnings)
+target_compile_definitions(m3ctl_fuzz_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                   M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(m3ctl_fuzz_test m3ctl)
+gtest_discover_tests(m3ctl_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app;fuzz"
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ENVIRONMENT QT_QPA_PLATFORM=offscreen)
