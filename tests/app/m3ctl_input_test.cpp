@@ -245,6 +245,19 @@ TEST(M3ctlInput, AResultThatOverflowsIsRefusedNotPrintedAsNull) {
     EXPECT_TRUE(contains(run.err, "/a0/")) << run.err;  // where in the result
 }
 
+TEST(M3ctlInput, ANumberTheModelFindsNoSolutionForIsRefusedNotAnInternalError) {
+    // Valid numbers at the ends of their ranges: the solvers give up, which is a refusal of the
+    // request (4), not an internal error (1, as the catenary and stewart-fk reported before).
+    for (const char* line : {"catenary --span 25 --rise 7 --length 26.5 --weight 1e-300",
+                             "catenary --span 25 --rise 7 --length 26.5 --ea 1e-300",
+                             "catenary --span 1e-300 --rise 1000 --length 10000",
+                             "stewart-fk --legs 0.5,0.5,0.5,300,300,300"}) {
+        const ProcessRun run = m3ctl(line);
+        EXPECT_EQ(run.exitCode, 4) << line << ": " << run.err;
+        EXPECT_TRUE(contains(run.err, "refused")) << run.err;
+    }
+}
+
 // ---------------------------------------------------------------- commands
 
 TEST(M3ctlInput, AnUnknownCommandNamesItselfAndTheCommands) {

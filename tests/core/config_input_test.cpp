@@ -268,6 +268,8 @@ TEST(ConfigFuzz, MutatedConfigurationsAreRefusedOrEntirelyFinite) {
             ++accepted;
             const std::string problem = numbersProblem(config);
             ASSERT_TRUE(problem.empty()) << problem << " accepted out of range, " << context;
+            ASSERT_TRUE(firstTextFault(config.name).problem.empty())
+                << "a name that is not UTF-8 text accepted, " << context;
             // What was accepted is a configuration the writer and the loader agree on.
             ASSERT_NO_THROW(loadConfigFromString(configToYaml(config), "again.yaml")) << context;
         } catch (const ConfigError& e) {
