@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
 
 #include "app/m3ctl/Command.hpp"
 #include "core/config/ConfigLoader.hpp"
@@ -54,8 +55,12 @@ int run(int argc, const char* const* argv, const std::function<void(CLI::App&)>&
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // A word where the command belongs that names none: say so, with the commands.
-        if (app.get_subcommands().empty() && e.get_exit_code() != 0) {
+        // No command, or a word where the command belongs that names none: say so, with the
+        // commands. (Other errors, such as --config without its value, keep CLI11's message.)
+        const bool noCommand = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr &&
+                               app.get_subcommands().empty() &&
+                               std::string(e.what()).find("subcommand") != std::string::npos;
+        if (noCommand) {
             const std::vector<std::string> rest = app.remaining();
             if (rest.empty() || rest.front().empty() || rest.front().front() != '-') {
                 std::cerr << "m3ctl: "

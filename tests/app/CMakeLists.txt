@@ -28,5 +28,6 @@ target_link_libraries(m3ctl_fuzz_test PRIVATE m3ctl_commands GTest::gtest GTest:
 target_compile_definitions(m3ctl_fuzz_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
                                                    M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(m3ctl_fuzz_test m3ctl)
-gtest_discover_tests(m3ctl_fuzz_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app;fuzz"
-                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+gtest_discover_tests(m3ctl_fuzz_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS app ENVIRONMENT QT_QPA_PLATFORM=offscreen
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -275,6 +275,11 @@ TEST(M3ctlInput, AnUnknownCommandNamesItselfAndTheCommands) {
     const ProcessRun none = m3ctl("");
     EXPECT_EQ(none.exitCode, 2);
     EXPECT_TRUE(contains(none.err, "no command given")) << none.err;
+    // A missing value is not a missing command.
+    const ProcessRun noValue = m3ctl("--config");
+    EXPECT_EQ(noValue.exitCode, 2);
+    EXPECT_TRUE(contains(noValue.err, "--config")) << noValue.err;
+    EXPECT_FALSE(contains(noValue.err, "no command given")) << noValue.err;
 }
 
 // ---------------------------------------------------------------- configuration text
