@@ -248,6 +248,8 @@ void Controller::readDevices(double nowS) {
     const devices::Result drivesRead = drives_.read(drives);
     if (monitor_.checkDrives(drivesRead, drives, drives_.status(), orderedSinceRead_, nowS))
         drivesFeedback_ = drives;
+    else if (drivesRead.ok())
+        drivesFeedback_.channelFaults = drives.channelFaults;  // flags: safe whatever the rest
     orderedSinceRead_.fill(0);
 
     devices::StewartFeedback legs;
@@ -256,8 +258,10 @@ void Controller::readDevices(double nowS) {
     std::array<std::int64_t, kLegCount> commandedCounts{};
     for (int i = 0; i < kLegCount; ++i)
         commandedCounts[i] = legUnits_.countsFromLength(lastLegTargetsM_[i]);
-    if (monitor_.checkLegs(legsRead, legs, legs_.status(), commandedCounts,
-                           legsCommandedLastCycle_ && haveLegTargets_, nowS)) {
+    const bool legsGood = monitor_.checkLegs(legsRead, legs, legs_.status(), commandedCounts,
+                                             legsCommandedLastCycle_ && haveLegTargets_, nowS);
+    if (!legsGood && legsRead.ok()) legsFeedback_.axisFaults = legs.axisFaults;
+    if (legsGood) {
         legsFeedback_ = legs;
         const double dt = nowS - lastCycleS_;
         for (int i = 0; i < kLegCount; ++i)
@@ -605,7 +609,9 @@ void Controller::beginPreadjust(double nowS) {
 
 void Controller::superviseTracker(double nowS, const TrackerHealth& health, SafetyInputs& in) {
     const SafetyLimits& limits = supervisor_.limits();
-    if (health.consecutiveRejections > 0 && nowS - health.rejectingSinceS > limits.trackerMaxAgeS) {
+    // Rejections that have left the estimator without data for longer than the watchdog (the
+    // moment the data turn stale): the reason of the hold is why they were rejected.
+    if (health.consecutiveRejections > 0 && health.ageS > limits.trackerMaxAgeS) {
         SafetyText text;
         text.format("tracker samples rejected for %.3f s (%d in a row): %s, %.1f mm", 
                     nowS - health.rejectingSinceS, health.consecutiveRejections,

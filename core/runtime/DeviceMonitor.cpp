@@ -41,7 +41,7 @@ DeviceMonitorSettings DeviceMonitorSettings::fromConfig(const Config& config,
     s.legCountsPerM = config.stewart.encoderCountsPerM;
     s.legMaxSpeedMPerS = config.stewart.legMaxSpeedMPerS;
     s.legPlausibleCounts = 100.0 * config.stewart.strokeM * config.stewart.encoderCountsPerM;
-    s.legFrozenM = 5e-5;
+    s.legFrozenM = 3e-5;
     return s;
 }
 
@@ -158,7 +158,8 @@ bool DeviceMonitor::checkDrives(const devices::Result& read,
             // since, less what it still holds.
             const std::int64_t emitted =
                 winchPending_[k] + orderedSinceLastRead[k] - feedback.pendingPulses[k];
-            if (step != 0) {
+            // A tripped channel's card discards its pulses: they were not emitted.
+            if (step != 0 || feedback.channelFaults[k] != 0) {
                 emittedSinceMove_[k] = 0;
             } else {
                 emittedSinceMove_[k] += emitted;

@@ -11,7 +11,7 @@
 // the watchdog (10 ms) plus one cycle; corrupt frame, impossible count, jump: the first read
 // that shows it; a frozen winch encoder: once the card has emitted winchFrozenPulses (0.5 mm of
 // cable) without the count moving; a frozen leg encoder: once its setpoint has moved
-// legFrozenM (50 µm) from where the count last moved.
+// legFrozenM (30 µm, 50 counts) from where the count last moved.
 //
 // Allocation-free, no exceptions: it runs in the control loop.
 #include <array>
@@ -40,7 +40,7 @@ struct DeviceMonitorSettings {
     double legCountsPerM = 1.6e6;
     double legMaxSpeedMPerS = 0.3;
     double legPlausibleCounts = 1e6;
-    double legFrozenM = 5e-5;
+    double legFrozenM = 3e-5;
 
     static DeviceMonitorSettings fromConfig(const Config& config, const SafetyLimits& limits);
 };

@@ -286,7 +286,8 @@ void SimCableDrives::update() {
     for (int i = 0; i < kCableCount; ++i) {
         Channel& c = channels_[static_cast<std::size_t>(i)];
         if (faults_.effective(FaultDevice::CableDrives, i, now).winchFault) {
-            trip(i, cable_fault::kDriveAlarm, "winch %d: drive alarm (servo drive tripped)", i);
+            trip(i, cable_fault::kDriveAlarm, "winch %d: drive alarm (servo drive tripped)",
+                 i + 1);
             return;
         }
         double speedRadPerS = 0.0;
@@ -314,7 +315,7 @@ void SimCableDrives::update() {
         const double lagPulses = std::abs(reference - plant_.winchMotorAngleRad(i)) / radPerPulse_;
         if (lagPulses > followingErrorLimitPulses_) {
             trip(i, cable_fault::kFollowingError,
-                 "winch %d: following error %.0f pulses above the limit %.0f", i, lagPulses,
+                 "winch %d: following error %.0f pulses above the limit %.0f", i + 1, lagPulses,
                  followingErrorLimitPulses_);
             return;
         }
@@ -323,7 +324,7 @@ void SimCableDrives::update() {
             if (c.overloadSinceS < 0.0) c.overloadSinceS = now;
             if (now - c.overloadSinceS >= overloadTimeS_) {
                 trip(i, cable_fault::kOverload,
-                     "winch %d: overload, %.1f N·m above %.1f N·m for %.2f s", i, torqueNm,
+                     "winch %d: overload, %.1f N·m above %.1f N·m for %.2f s", i + 1, torqueNm,
                      overloadTorqueNm_, now - c.overloadSinceS);
                 return;
             }

@@ -338,7 +338,7 @@ void SimStewartController::tick(double now, double periodS) {
 
         const double lagM = std::abs(followingErrorM(i));
         if (lagM > followingErrorLimitM_) {
-            trip(i, axis_fault::kFollowingError, "leg %d: following error %.3f mm above %.3f mm", i,
+            trip(i, axis_fault::kFollowingError, "leg %d: following error %.3f mm above %.3f mm", i + 1,
                  lagM * 1e3, followingErrorLimitM_ * 1e3);
             return;
         }
@@ -349,7 +349,7 @@ void SimStewartController::tick(double now, double periodS) {
             if (overloadSinceS_[k] < 0.0) overloadSinceS_[k] = now;
             if (now - overloadSinceS_[k] >= overloadTimeS_) {
                 trip(i, axis_fault::kOverload, "leg %d: overload, %.0f N above %.0f N for %.2f s",
-                     i, forceN, overloadForceN_, now - overloadSinceS_[k]);
+                     i + 1, forceN, overloadForceN_, now - overloadSinceS_[k]);
                 return;
             }
         } else {

@@ -586,7 +586,7 @@ TEST(FaultControl, FaultsFromTheConfigurationActAtTheirStart) {
     EXPECT_EQ(w.drives().status().state, LifecycleState::Active);
     w.world.advance(1.0);
     EXPECT_EQ(w.drives().status().state, LifecycleState::Error);
-    EXPECT_EQ(w.drives().status().errorReason.view(), "winch 2: drive alarm (servo drive tripped)");
+    EXPECT_EQ(w.drives().status().errorReason.view(), "winch 3: drive alarm (servo drive tripped)");
 }
 
 TEST(FaultControl, InjectClearAndList) {
