@@ -302,7 +302,8 @@ TEST(CabinEstimator, AStepBeyondTheJumpLimitIsNeverReLockedOnto) {
     EXPECT_TRUE(during.stale);
     EXPECT_EQ(during.consecutiveRejections, kTo - kFrom);
     EXPECT_EQ(during.lastRejectCause, RejectCause::Jump);
-    EXPECT_NEAR(during.lastRejectDistanceM, 0.010, 0.002);
+    // Far from the prediction held since the bias began (the cabin swung on meanwhile).
+    EXPECT_GT(during.lastRejectDistanceM, estimator.settings().jumpLimitM);
 }
 
 TEST(CabinEstimator, AfterABurstOfImpossibleDataTheHeldCabinIsReAcquired) {

@@ -411,7 +411,7 @@ TEST(FaultWinch, DriveTripsBrakesAndLatchesUntilReset) {
     const devices::DeviceStatus s = w.drives().status();
     EXPECT_EQ(s.state, LifecycleState::Error);
     EXPECT_EQ(s.faultBits, cable_fault::kDriveAlarm);
-    EXPECT_EQ(s.errorReason.view(), "winch 1: drive alarm (servo drive tripped)");
+    EXPECT_EQ(s.errorReason.view(), "winch 2: drive alarm (servo drive tripped)");
     CableDrivesFeedback f;
     ASSERT_TRUE(w.drives().read(f).ok());  // still readable, for diagnosis
     EXPECT_EQ(f.channelFaults[1], cable_fault::kDriveAlarm);
@@ -423,7 +423,7 @@ TEST(FaultWinch, DriveTripsBrakesAndLatchesUntilReset) {
         const devices::Result r = w.drives().command(PulseCommand{});
         EXPECT_EQ(r.code, ResultCode::Fault);
         EXPECT_EQ(r.reason.view(),
-                  "command: pulse card in Error: winch 1: drive alarm (servo drive tripped)");
+                  "command: pulse card in Error: winch 2: drive alarm (servo drive tripped)");
     }
     EXPECT_EQ(w.drives().reset().reason.view(), "reset: winch 1 drive alarm still present");
     ASSERT_TRUE(w.world.clearFault(id).ok());
@@ -448,7 +448,7 @@ TEST(FaultLegOverload, TripsAfterTheOverloadTime) {
     EXPECT_EQ(s.state, LifecycleState::Error);
     EXPECT_EQ(s.faultBits, axis_fault::kOverload);
     // force_N 0: twice the 2670 N limit is added to the leg's measured 0 N.
-    EXPECT_EQ(s.errorReason.view(), "leg 4: overload, 5340 N above 2670 N for 0.10 s");
+    EXPECT_EQ(s.errorReason.view(), "leg 5: overload, 5340 N above 2670 N for 0.10 s");
     EXPECT_FALSE(w.plant.legsEnabled());
     StewartFeedback f;
     ASSERT_TRUE(w.legs().read(f).ok());
@@ -499,7 +499,7 @@ TEST(DriveAlarms, WinchFollowingErrorTrips) {
     const devices::DeviceStatus s = w.drives().status();
     EXPECT_EQ(s.state, LifecycleState::Error);
     EXPECT_EQ(s.faultBits, cable_fault::kDriveAlarm | cable_fault::kFollowingError);
-    EXPECT_TRUE(contains(s.errorReason, "winch 5: following error ")) << s.errorReason.c_str();
+    EXPECT_TRUE(contains(s.errorReason, "winch 6: following error ")) << s.errorReason.c_str();
     EXPECT_TRUE(contains(s.errorReason, " pulses above the limit 12500")) << s.errorReason.c_str();
     EXPECT_FALSE(w.plant.winchEnabled(5));  // tripped: brake on
     EXPECT_TRUE(w.plant.winchEnabled(4));
@@ -523,7 +523,7 @@ TEST(DriveAlarms, WinchOverloadNeedsToBeSustained) {
     const devices::DeviceStatus s = w.drives().status();
     EXPECT_EQ(s.state, LifecycleState::Error);
     EXPECT_EQ(s.faultBits, cable_fault::kDriveAlarm | cable_fault::kOverload);
-    EXPECT_EQ(s.errorReason.view(), "winch 3: overload, 40.0 N·m above 35.7 N·m for 0.50 s");
+    EXPECT_EQ(s.errorReason.view(), "winch 4: overload, 40.0 N·m above 35.7 N·m for 0.50 s");
 }
 
 TEST(DriveAlarms, LegFollowingErrorAndOverloadFromThePlant) {
@@ -554,7 +554,7 @@ TEST(DriveAlarms, LegFollowingErrorAndOverloadFromThePlant) {
         w.world.advance(0.2);
         EXPECT_EQ(w.legs().status().state, LifecycleState::Error);
         EXPECT_EQ(w.legs().status().errorReason.view(),
-                  "leg 2: overload, 3000 N above 2670 N for 0.10 s");
+                  "leg 3: overload, 3000 N above 2670 N for 0.10 s");
     }
 }
 

@@ -14,6 +14,15 @@ bool anyAlarmContains(const std::vector<std::string>& alarms, const std::string&
                        [&](const std::string& a) { return a.find(part) != std::string::npos; });
 }
 
+/// The texts of the alarms raised after sequence number `after` (what followed a fault).
+std::vector<std::string> alarmsAfter(const Supervisor& supervisor, std::uint64_t after) {
+    std::vector<std::string> out;
+    const AlarmLog& log = supervisor.alarms();
+    for (std::uint64_t s = after + 1; s <= log.latestSequence(); ++s)
+        if (const Alarm* a = log.find(s)) out.emplace_back(a->text.c_str());
+    return out;
+}
+
 class SafetyScenario : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -28,6 +37,14 @@ class SafetyScenario : public ::testing::Test {
         ASSERT_TRUE(session->controller().command(OperatorCommand::Start).accepted);
         session->advance(15.0);  // through the preadjustment into tracking
         ASSERT_EQ(session->controller().supervisor().state(), SupervisorState::Tracking);
+        // A clean start: no alarm from bring-up to tracking (a tracker not yet acquired at
+        // the first cycle is not a lock lost).
+        ASSERT_TRUE(session->alarms().empty()) << session->alarms().front();
+    }
+
+    /// Alarms raised since the last inject() (or the fixture's start).
+    std::vector<std::string> newAlarms() {
+        return alarmsAfter(session->controller().supervisor(), faultSequence);
     }
 
     SupervisorState state() { return session->controller().supervisor().state(); }
@@ -41,6 +58,7 @@ class SafetyScenario : public ::testing::Test {
     }
 
     void inject(const sim::FaultSpec& spec) {
+        faultSequence = session->controller().supervisor().alarms().latestSequence();
         sim::FaultId id{};
         ASSERT_TRUE(session->world().injectFault(spec, id).ok());
     }
@@ -67,9 +85,11 @@ class SafetyScenario : public ::testing::Test {
 
     Config config;
     std::unique_ptr<app::SimSession> session;
+    std::uint64_t faultSequence = 0;
 };
 
 TEST_F(SafetyScenario, EStopStopsEverythingWithinOneCycle) {
+    faultSequence = session->controller().supervisor().alarms().latestSequence();
     ASSERT_TRUE(session->controller().command(OperatorCommand::EStop).accepted);
     EXPECT_EQ(state(), SupervisorState::EStop);
     session->advance(1.0 / config.tracker.rateHz);
@@ -77,7 +97,7 @@ TEST_F(SafetyScenario, EStopStopsEverythingWithinOneCycle) {
     session->world().stewartController().read(legs);
     EXPECT_FALSE(legs.enabled);
     expectActuatorsQuiet(1.0);
-    EXPECT_TRUE(anyAlarmContains(session->alarms(), "e-stop")) << session->alarms().back();
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "e-stop")) << session->alarms().back();
 }
 
 TEST_F(SafetyScenario, TrackerBeamBreakHoldsTheFeedAndStopsTheWinches) {
@@ -86,7 +106,7 @@ TEST_F(SafetyScenario, TrackerBeamBreakHoldsTheFeedAndStopsTheWinches) {
     inject(spec);
     session->advance(0.2);
     EXPECT_EQ(state(), SupervisorState::Holding);
-    EXPECT_TRUE(anyAlarmContains(session->alarms(), "tracker"));
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "tracker lock lost"));
     const double progress = session->controller().snapshot().sync.fineProgress;
     for (int k = 0; k < 100; ++k) {
         session->advance(0.01);
@@ -107,7 +127,7 @@ TEST_F(SafetyScenario, OneWinchDriveFaultStopsAllAxes) {
     inject(fault(sim::FaultDevice::CableDrives, sim::FaultMode::WinchFault, 2));
     session->advance(0.1);
     EXPECT_EQ(state(), SupervisorState::Fault);
-    EXPECT_TRUE(anyAlarmContains(session->alarms(), "winch 3 drive fault"));
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "winch 3 drive fault"));
     expectActuatorsQuiet(0.5);
 }
 
@@ -117,7 +137,7 @@ TEST_F(SafetyScenario, LegOverloadFaultsTheMachine) {
     inject(spec);
     session->advance(0.5);
     EXPECT_EQ(state(), SupervisorState::Fault);
-    EXPECT_TRUE(anyAlarmContains(session->alarms(), "leg 1")) << session->alarms().back();
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "leg 1")) << session->alarms().back();
     expectActuatorsQuiet(0.5);
 }
 
@@ -131,7 +151,7 @@ TEST_F(SafetyScenario, TrackerGarbageNeverReachesTheLegs) {
         EXPECT_TRUE(session->controller().snapshot().legTargetsM.allFinite());
     }
     EXPECT_EQ(state(), SupervisorState::Holding);
-    EXPECT_TRUE(anyAlarmContains(session->alarms(), "tracker"));
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "tracker samples rejected")) << session->alarms().back();
 }
 
 TEST_F(SafetyScenario, ResetNeverRestartsMotion) {
