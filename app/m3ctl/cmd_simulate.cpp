@@ -288,7 +288,8 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         out->publish();
         printJson(json);
         const app::RunSummary* signalled =
-            summary.stopSignal != 0 ? &summary : (other && other->stopSignal != 0 ? other.get() : nullptr);
+            summary.stopSignal != 0 ? &summary
+                                    : (other && other->stopSignal != 0 ? other.get() : nullptr);
         if (signalled != nullptr)
             throw StoppedError(gStopSignal.load(), signalled->stopReason +
                                                        ": the machine e-stopped, the record "

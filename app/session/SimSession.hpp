@@ -86,7 +86,7 @@ struct RunSummary {
     /// supervisor's stop reason (a fault, a hold nobody resumed), the time limit; "" when
     /// completed.
     std::string stopReason;
-    int stopSignal = 0;  ///< the signal that stopped the run (0: none)
+    int stopSignal = 0;               ///< the signal that stopped the run (0: none)
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     std::array<AxisStats, 3> cabinErrorMm{};
     std::array<AxisStats, 3> feedErrorMm{};

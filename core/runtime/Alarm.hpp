@@ -44,6 +44,7 @@ enum class AlarmCode : std::uint16_t {
     WinchArrivalTimeout,  ///< the winches did not reach a synchronised point in time
     TrackerRejected,      ///< tracker samples rejected as physically impossible for too long
     TrackerDisagreement,  ///< tracker's cabin against the encoder-predicted cabin: too far
+    PlanInfeasible,       ///< the planner found a point of the loaded path infeasible
 };
 
 enum class AlarmSeverity : std::uint8_t {
@@ -107,6 +108,8 @@ constexpr const char* toString(AlarmCode code) {
             return "tracker_rejected";
         case AlarmCode::TrackerDisagreement:
             return "tracker_disagreement";
+        case AlarmCode::PlanInfeasible:
+            return "plan_infeasible";
     }
     return "unknown";
 }

@@ -208,7 +208,8 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
         return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::OutsideWorkspace);
     }
     const Mat3& r = sample.pose.linear();
-    if ((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-6 || r.determinant() < 0) {
+    if ((r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+        r.determinant() < 0) {
         lastRejectDistanceM_ = 0.0;
         return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::NotARotation);
     }
@@ -228,8 +229,8 @@ SampleVerdict CabinEstimator::update(const TrackerSample& sample) {
     if (sample.timestampS - stateTimeS_ > settings_.reinitGapS) {
         // Long since the last accepted sample. After a gap without data the cabin went on
         // moving unseen; after a streak of rejected data nothing is known to have moved it.
-        const bool dataGap = rejectStreak_ == 0 ||
-                             sample.timestampS - lastRejectedS_ > settings_.reinitGapS;
+        const bool dataGap =
+            rejectStreak_ == 0 || sample.timestampS - lastRejectedS_ > settings_.reinitGapS;
         if (!consistentWithPrediction(sample, dataGap))
             return reject(sample, SampleVerdict::RejectedImplausible, RejectCause::Jump);
         ++stats_.reinitialisations;

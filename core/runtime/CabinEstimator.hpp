@@ -114,10 +114,10 @@ enum class SampleVerdict : std::uint8_t {
     Initialised,  ///< first sample, or a re-initialisation (gap, persistent outliers)
     RejectedOutlier,
     RejectedImplausible,  ///< outside the workspace, not a rotation, or an impossible jump
-    IgnoredUnlocked,    ///< no measurement in it (lock flag false)
-    IgnoredDuplicate,   ///< same sequence number as the newest seen: no news
-    IgnoredOutOfOrder,  ///< older sequence number or timestamp than the newest accepted
-    IgnoredNonFinite,   ///< NaN or infinity in the timestamp or pose of a locked sample
+    IgnoredUnlocked,      ///< no measurement in it (lock flag false)
+    IgnoredDuplicate,     ///< same sequence number as the newest seen: no news
+    IgnoredOutOfOrder,    ///< older sequence number or timestamp than the newest accepted
+    IgnoredNonFinite,     ///< NaN or infinity in the timestamp or pose of a locked sample
 };
 const char* toString(SampleVerdict verdict);
 

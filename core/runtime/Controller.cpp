@@ -94,9 +94,8 @@ void Controller::stopWinches() {
     if (known) {
         for (int i = 0; i < kCableCount; ++i) {
             // Only counts the card can hold (a corrupt frame is no count).
-            const std::int64_t pending =
-                std::clamp<std::int64_t>(before.pendingPulses[i], -(std::int64_t{1} << 32),
-                                         std::int64_t{1} << 32);
+            const std::int64_t pending = std::clamp<std::int64_t>(
+                before.pendingPulses[i], -(std::int64_t{1} << 32), std::int64_t{1} << 32);
             owedPulses_[i] += pending;
             issuedPulses_[i] -= pending;
         }
@@ -205,6 +204,7 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     sync_ = std::make_unique<JudgeAndWait>(*plan_);
     worker_ = std::make_unique<MacroPlanWorker>(config_, *plan_, clock_, options.planner);
     plannedThrough_ = -1;
+    planFailed_ = false;
     outerCorrectionM_.fill(0.0);
     deviationSeeded_ = false;
     commandedCoarse_ = 0;
@@ -287,7 +287,10 @@ void Controller::takePlans() {
         if (poll != PlanPoll::Ready) break;
         plans_[static_cast<std::size_t>(plan.index) % plans_.size()] = plan;
         if (plan.status != ThetaPlanStatus::Ok) {
-            refuse(formatted("planner: coarse point %d infeasible: %s", plan.index, plan.reason));
+            planFailure_ =
+                formatted("planner: coarse point %d infeasible: %s", plan.index, plan.reason);
+            planFailed_ = true;
+            refuse(planFailure_);
             break;
         }
         plannedThrough_ = plan.index;
@@ -613,7 +616,7 @@ void Controller::superviseTracker(double nowS, const TrackerHealth& health, Safe
     // moment the data turn stale): the reason of the hold is why they were rejected.
     if (health.consecutiveRejections > 0 && health.ageS > limits.trackerMaxAgeS) {
         SafetyText text;
-        text.format("tracker samples rejected for %.3f s (%d in a row): %s, %.1f mm", 
+        text.format("tracker samples rejected for %.3f s (%d in a row): %s, %.1f mm",
                     nowS - health.rejectingSinceS, health.consecutiveRejections,
                     toString(health.lastRejectCause), 1e3 * health.lastRejectDistanceM);
         in.report(AlarmCode::TrackerRejected, 0, text);
@@ -656,8 +659,7 @@ void Controller::superviseArrival(SafetyInputs& in) {
     const int k = std::max(1, snapshot_.sync.coarseIndex);
     const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(k)) -
                          sync_->motionTimeAt(plan_->fineIndexOfCoarse(k - 1));
-    const double maxSpeedMPerS =
-        cableUnits_.metresFromPulses(supervisor_.limits().winchMaxPulseHz);
+    const double maxSpeedMPerS = cableUnits_.metresFromPulses(supervisor_.limits().winchMaxPulseHz);
     const double boundS = 0.5 * stepS + 0.25 + arrivalGapM_ / maxSpeedMPerS;
     if (snapshot_.sync.currentWaitS <= boundS) return;
     SafetyText text;
@@ -752,6 +754,7 @@ void Controller::cycle() {
     const TrackerHealth health = estimator_.health(now);
     superviseTracker(now, health, in);
     superviseArrival(in);
+    if (planFailed_ && plan_) in.report(AlarmCode::PlanInfeasible, 0, planFailure_);
     in.trackerAcquired = health.hasData;
     // A lock lost, or samples lost, for less than the watchdog are ridden through on the
     // estimator's prediction.

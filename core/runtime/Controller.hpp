@@ -225,6 +225,10 @@ class Controller {
     /// Pulses ordered per channel since the cable drives were last read (DeviceMonitor).
     std::array<std::int64_t, kCableCount> orderedSinceRead_{};
     bool legsCommandedLastCycle_ = false;
+    /// A point of the loaded path the planner found infeasible: the feed would wait there for
+    /// ever, so it is a fault with the planner's reason until another path is loaded.
+    bool planFailed_ = false;
+    SafetyText planFailure_;
 
     // Latest device data (the last that passed the monitor's checks).
     devices::PoseSample trackerSample_;

@@ -83,8 +83,8 @@ bool DeviceMonitor::silent(Watch& watch, const devices::Result& result, double w
     if (watch.lastAnswerS < 0.0) watch.lastAnswerS = nowS;  // the first call starts the clock
     const double silentS = nowS - watch.lastAnswerS;
     if (!(silentS > watchdogS)) return false;
-    scratch_.format("%s not answering for %.3f s (watchdog %.3f s): %s", device, silentS,
-                    watchdogS, watch.lastFailure.c_str());
+    scratch_.format("%s not answering for %.3f s (watchdog %.3f s): %s", device, silentS, watchdogS,
+                    watch.lastFailure.c_str());
     add(AlarmCode::DeviceNotResponding, 0, scratch_);
     return true;
 }
@@ -244,8 +244,8 @@ bool DeviceMonitor::checkLegs(const devices::Result& read, const devices::Stewar
                 commandAtMove_[k] = commandedCounts[k];
                 continue;
             }
-            const double drivenM =
-                static_cast<double>(commandedCounts[k] - commandAtMove_[k]) / settings_.legCountsPerM;
+            const double drivenM = static_cast<double>(commandedCounts[k] - commandAtMove_[k]) /
+                                   settings_.legCountsPerM;
             if (std::abs(drivenM) > settings_.legFrozenM) {
                 scratch_.format(
                     "leg %d encoder frozen: its setpoint moved %.3f mm since its count last moved",
@@ -297,8 +297,7 @@ void DeviceMonitor::noteLegsCommand(const devices::Result& result, double nowS) 
         legsWatch_.lastAnswerS = nowS;
         return;
     }
-    scratch_.format("%s refused the leg setpoints: %s", kMotionController,
-                    result.reason.c_str());
+    scratch_.format("%s refused the leg setpoints: %s", kMotionController, result.reason.c_str());
     add(AlarmCode::DeviceCommandFailed, 0, scratch_);
 }
 

@@ -36,16 +36,32 @@ int slotOf(AlarmCode code) {
 // Conditions in the order they are reported when several are active at once: the most
 // fundamental first.
 constexpr AlarmCode kConditionOrder[] = {
-    AlarmCode::EStopInput,          AlarmCode::NonFiniteInput,      AlarmCode::WinchDriveFault,
-    AlarmCode::LegDriveFault,       AlarmCode::DeviceNotResponding, AlarmCode::DeviceDataInvalid,
-    AlarmCode::DeviceDataStale,     AlarmCode::DeviceInError,       AlarmCode::FeedbackContradicts,
-    AlarmCode::DeviceCommandFailed, AlarmCode::WinchArrivalTimeout, AlarmCode::TensionLow,
-    AlarmCode::TensionHigh,         AlarmCode::LegStroke,           AlarmCode::LegSpeed,
-    AlarmCode::LegAccel,            AlarmCode::WinchFollowingError, AlarmCode::LegFollowingError,
-    AlarmCode::TrackerRejected,     AlarmCode::TrackerDisagreement, AlarmCode::TrackerLost,
-    AlarmCode::TrackerStale,        AlarmCode::TrackerFrozen,
+    AlarmCode::EStopInput,
+    AlarmCode::NonFiniteInput,
+    AlarmCode::WinchDriveFault,
+    AlarmCode::LegDriveFault,
+    AlarmCode::DeviceNotResponding,
+    AlarmCode::DeviceDataInvalid,
+    AlarmCode::DeviceDataStale,
+    AlarmCode::DeviceInError,
+    AlarmCode::FeedbackContradicts,
+    AlarmCode::DeviceCommandFailed,
+    AlarmCode::WinchArrivalTimeout,
+    AlarmCode::PlanInfeasible,
+    AlarmCode::TensionLow,
+    AlarmCode::TensionHigh,
+    AlarmCode::LegStroke,
+    AlarmCode::LegSpeed,
+    AlarmCode::LegAccel,
+    AlarmCode::WinchFollowingError,
+    AlarmCode::LegFollowingError,
+    AlarmCode::TrackerRejected,
+    AlarmCode::TrackerDisagreement,
+    AlarmCode::TrackerLost,
+    AlarmCode::TrackerStale,
+    AlarmCode::TrackerFrozen,
 };
-static_assert(static_cast<int>(AlarmCode::TrackerDisagreement) < 32, "condition slots");
+static_assert(static_cast<int>(AlarmCode::PlanInfeasible) < 32, "condition slots");
 
 // "drive alarm, overload" from the fault bits of one channel.
 void describeWinchFaults(std::uint32_t bits, SafetyText& out) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace m3 {
 
 TrackerConsistency::TrackerConsistency(const SafetyLimits& limits) : limits_(limits) {}
@@ -64,8 +63,8 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
     historyCount_ = std::min(historyCount_ + 1, kHistory);
 
     // The largest change of the filtered deviation within the window ending now.
-    const int span = std::min(kHistory - 1,
-                              static_cast<int>(std::lround(limits_.trackerDeviationWindowS / kSampleS)));
+    const int span = std::min(
+        kHistory - 1, static_cast<int>(std::lround(limits_.trackerDeviationWindowS / kSampleS)));
     if (historyCount_ <= span) {
         windowChangeM_ = 0.0;
         return;

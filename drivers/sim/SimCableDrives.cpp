@@ -286,8 +286,7 @@ void SimCableDrives::update() {
     for (int i = 0; i < kCableCount; ++i) {
         Channel& c = channels_[static_cast<std::size_t>(i)];
         if (faults_.effective(FaultDevice::CableDrives, i, now).winchFault) {
-            trip(i, cable_fault::kDriveAlarm, "winch %d: drive alarm (servo drive tripped)",
-                 i + 1);
+            trip(i, cable_fault::kDriveAlarm, "winch %d: drive alarm (servo drive tripped)", i + 1);
             return;
         }
         double speedRadPerS = 0.0;

@@ -338,8 +338,8 @@ void SimStewartController::tick(double now, double periodS) {
 
         const double lagM = std::abs(followingErrorM(i));
         if (lagM > followingErrorLimitM_) {
-            trip(i, axis_fault::kFollowingError, "leg %d: following error %.3f mm above %.3f mm", i + 1,
-                 lagM * 1e3, followingErrorLimitM_ * 1e3);
+            trip(i, axis_fault::kFollowingError, "leg %d: following error %.3f mm above %.3f mm",
+                 i + 1, lagM * 1e3, followingErrorLimitM_ * 1e3);
             return;
         }
         const EffectiveFaults f = faults_.effective(FaultDevice::StewartController, i, now);

@@ -328,8 +328,8 @@ TEST(CabinEstimator, AfterABurstOfImpossibleDataTheHeldCabinIsReAcquired) {
 }
 
 TEST(CabinEstimator, ImpossibleSamplesAreRejectedWhateverTheState) {
-    CabinEstimator estimator(CabinEstimatorSettings::fromConfig(loadConfig(
-        std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml")));
+    CabinEstimator estimator(CabinEstimatorSettings::fromConfig(
+        loadConfig(std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml")));
     TrackerSample far = sampleAt(1, 0.0, swingingCabin(0.0));
     far.pose.translation() = Vec3::Constant(1e6);  // a thousand kilometres off
     EXPECT_EQ(estimator.update(far), SampleVerdict::RejectedImplausible);

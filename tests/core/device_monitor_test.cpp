@@ -186,7 +186,8 @@ TEST_F(DeviceMonitorTest, ARefusedCommandIsAFaultAtOnceALostOneOnlyPastTheWatchd
     status.state = devices::LifecycleState::Error;
     status.errorReason.assign("winch 2 tripped");
     readDrives(0.03);
-    EXPECT_TRUE(has(conditions(), AlarmCode::DeviceInError, "pulse card in error: winch 2 tripped"));
+    EXPECT_TRUE(
+        has(conditions(), AlarmCode::DeviceInError, "pulse card in error: winch 2 tripped"));
 }
 
 // --- The tracker against the encoder-predicted cabin ---------------------------------------
@@ -215,11 +216,10 @@ class TrackerConsistencyTest : public ::testing::Test {
 
 TEST_F(TrackerConsistencyTest, AConstantModelErrorAndTheCabinsVibrationPass) {
     // 30 mm of model error and 0.3 mm of vibration at the cabin's 3.5 Hz mode.
-    EXPECT_LT(firstAlarmS(30.0,
-                          [](double t) {
-                              return Vec3(0.03, 3e-4 * std::sin(2 * kPi * 3.5 * t), 0.0);
-                          }),
-              0.0);
+    EXPECT_LT(
+        firstAlarmS(30.0,
+                    [](double t) { return Vec3(0.03, 3e-4 * std::sin(2 * kPi * 3.5 * t), 0.0); }),
+        0.0);
 }
 
 TEST_F(TrackerConsistencyTest, ADriftFasterThanTheBoundIsSeenWithinItsWindow) {

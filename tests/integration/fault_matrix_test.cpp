@@ -53,8 +53,8 @@ struct FaultCase {
     double maxFeedErrorMm;
 };
 
-sim::FaultSpec spec(sim::FaultDevice device, sim::FaultMode mode, double durationS = sim::kUntilCleared,
-                    int channel = sim::kAllChannels) {
+sim::FaultSpec spec(sim::FaultDevice device, sim::FaultMode mode,
+                    double durationS = sim::kUntilCleared, int channel = sim::kAllChannels) {
     sim::FaultSpec s;
     s.device = device;
     s.mode = mode;
@@ -144,10 +144,10 @@ std::vector<FaultCase> cases() {
          "motion controller in error: motion controller not answering", 0.01, kStopMm},
         {"legs_stuck_all", spec(kLegs, M::Stuck), Outcome::Stop, A::FeedbackContradicts,
          "leg 1 encoder frozen", 1.5, kStopMm},
-        {"legs_stuck_leg1_2s", spec(kLegs, M::Stuck, 2.0, 0), Outcome::Stop,
-         A::FeedbackContradicts, "leg 1 encoder frozen", 1.5, kStopMm},
-        {"legs_stuck_leg2_2s", spec(kLegs, M::Stuck, 2.0, 1), Outcome::Stop,
-         A::FeedbackContradicts, "leg 2 encoder frozen", 2.0, kStopMm},
+        {"legs_stuck_leg1_2s", spec(kLegs, M::Stuck, 2.0, 0), Outcome::Stop, A::FeedbackContradicts,
+         "leg 1 encoder frozen", 1.5, kStopMm},
+        {"legs_stuck_leg2_2s", spec(kLegs, M::Stuck, 2.0, 1), Outcome::Stop, A::FeedbackContradicts,
+         "leg 2 encoder frozen", 2.0, kStopMm},
         {"legs_garbage_nan", garbage(kLegs, kNaN, kForever), Outcome::Stop, A::DeviceDataInvalid,
          "motion controller: corrupt frame", 0.01, kStopMm},
         {"legs_garbage_far_2s", garbage(kLegs, kFar, 2.0), Outcome::Stop, A::DeviceDataInvalid,
@@ -170,26 +170,26 @@ std::vector<FaultCase> cases() {
          "laser tracker in error: laser tracker not answering", 0.01, kStopMm},
         {"tracker_off_2s", spec(kTracker, M::Off, 2.0), Outcome::Stop, A::DeviceInError,
          "laser tracker in error: laser tracker not answering", 0.01, kStopMm},
-        {"tracker_stuck", spec(kTracker, M::Stuck), Outcome::Hold, A::TrackerFrozen, "frozen",
-         0.07, kStopMm},
-        {"tracker_garbage_nan_2s", garbage(kTracker, kNaN, 2.0), Outcome::Hold,
-         A::TrackerRejected, "not finite", 0.06, kStopMm},
+        {"tracker_stuck", spec(kTracker, M::Stuck), Outcome::Hold, A::TrackerFrozen, "frozen", 0.07,
+         kStopMm},
+        {"tracker_garbage_nan_2s", garbage(kTracker, kNaN, 2.0), Outcome::Hold, A::TrackerRejected,
+         "not finite", 0.06, kStopMm},
         {"tracker_garbage_far", garbage(kTracker, kFar, kForever), Outcome::Hold,
          A::TrackerRejected, "outside the workspace", 0.06, kStopMm},
-        {"tracker_garbage_far_2s", garbage(kTracker, kFar, 2.0), Outcome::Hold,
-         A::TrackerRejected, "outside the workspace", 0.06, kStopMm},
+        {"tracker_garbage_far_2s", garbage(kTracker, kFar, 2.0), Outcome::Hold, A::TrackerRejected,
+         "outside the workspace", 0.06, kStopMm},
         {"tracker_wrong_10mm", wrong(kTracker, 0.010, 0.0), Outcome::Hold, A::TrackerRejected,
          "farther from the predicted cabin", 0.06, kStopMm},
-        {"tracker_wrong_1mm", wrong(kTracker, 0.001, 0.0), Outcome::RideThrough,
-         A::TrackerRejected, "", 0.0, kRideMm},
+        {"tracker_wrong_1mm", wrong(kTracker, 0.001, 0.0), Outcome::RideThrough, A::TrackerRejected,
+         "", 0.0, kRideMm},
         {"tracker_drift_1mm_per_s", wrong(kTracker, 0.0, 0.001), Outcome::Hold,
          A::TrackerDisagreement, "against the encoder-predicted cabin", 2.5, kStopMm},
-        {"tracker_delayed_0.5s", delayed(kTracker, 0.5), Outcome::Hold, A::TrackerStale,
-         "stale", 0.06, kStopMm},
-        {"tracker_intermittent_30pct_10s", intermittent(kTracker, 0.3, 10.0),
-         Outcome::RideThrough, A::TrackerStale, "", 0.0, kRideMm},
-        {"tracker_beam_break_1s", spec(kTracker, M::BeamBreak, 1.0), Outcome::Hold,
-         A::TrackerLost, "lock lost", 0.06, kStopMm},
+        {"tracker_delayed_0.5s", delayed(kTracker, 0.5), Outcome::Hold, A::TrackerStale, "stale",
+         0.06, kStopMm},
+        {"tracker_intermittent_30pct_10s", intermittent(kTracker, 0.3, 10.0), Outcome::RideThrough,
+         A::TrackerStale, "", 0.0, kRideMm},
+        {"tracker_beam_break_1s", spec(kTracker, M::BeamBreak, 1.0), Outcome::Hold, A::TrackerLost,
+         "lock lost", 0.06, kStopMm},
     };
 }
 
@@ -228,10 +228,11 @@ TEST_P(FaultMatrix, EndsAsStatedWithinItsBounds) {
     }
     const Alarm* first = controller.supervisor().alarms().find(before + 1);
     const SupervisorState end = controller.supervisor().state();
-    std::printf("| %-30s | %-14s | %-22s | %8s | %6.2f | %s\n", c.name, toString(c.expected),
-                first ? toString(first->code) : "-",
-                detectedS < 0.0 ? "-" : std::to_string(1e3 * (detectedS - faultS)).substr(0, 6).c_str(),
-                worstFeedMm, first ? first->text.c_str() : toString(end));
+    std::printf(
+        "| %-30s | %-14s | %-22s | %8s | %6.2f | %s\n", c.name, toString(c.expected),
+        first ? toString(first->code) : "-",
+        detectedS < 0.0 ? "-" : std::to_string(1e3 * (detectedS - faultS)).substr(0, 6).c_str(),
+        worstFeedMm, first ? first->text.c_str() : toString(end));
 
     EXPECT_LE(worstFeedMm, c.maxFeedErrorMm);
     if (c.expected == Outcome::RideThrough) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "core/trajectory/HoldFeedPath.hpp"
+#include "core/workspace/ReferencePaths.hpp"
 #include "tests/integration/SessionFixture.hpp"
 
 namespace m3 {
@@ -151,7 +153,8 @@ TEST_F(SafetyScenario, TrackerGarbageNeverReachesTheLegs) {
         EXPECT_TRUE(session->controller().snapshot().legTargetsM.allFinite());
     }
     EXPECT_EQ(state(), SupervisorState::Holding);
-    EXPECT_TRUE(anyAlarmContains(newAlarms(), "tracker samples rejected")) << session->alarms().back();
+    EXPECT_TRUE(anyAlarmContains(newAlarms(), "tracker samples rejected"))
+        << session->alarms().back();
 }
 
 TEST_F(SafetyScenario, ResetNeverRestartsMotion) {
@@ -168,6 +171,34 @@ TEST_F(SafetyScenario, ResetNeverRestartsMotion) {
     const CommandResult start = session->controller().command(OperatorCommand::Start);
     EXPECT_FALSE(start.accepted);
     EXPECT_FALSE(start.reason.empty());
+}
+
+}  // namespace
+}  // namespace m3
+
+namespace m3 {
+namespace {
+
+TEST(PlanSafety, AnInfeasiblePointOfTheLoadedPathFaultsTheMachineWithThePlannersReason) {
+    // A hold 60 m beside the focal surface, outside the towers: no cable lengths reach it.
+    // Without the fault the feed would wait at N_0 for ever.
+    const Config config = loadConfig(test::defaultConfigPath());
+    app::ScenarioOptions options;
+    options.scenario = app::Scenario::Hold;
+    app::SimSession session(config, sim::loadSimSettings(test::defaultConfigPath()), options);
+    std::string reason;
+    ASSERT_TRUE(session.bringUp(reason)) << reason;
+    const std::uint64_t before = session.controller().supervisor().alarms().latestSequence();
+    const Vec3 unreachable = zenithFocalPoint(config.reflector) + Vec3(60.0, 0.0, 0.0);
+    const CommandResult loaded = session.controller().loadPath(
+        std::make_shared<HoldFeedPath>(config.reflector, unreachable, 60.0), ControllerOptions{});
+    ASSERT_TRUE(loaded.accepted) << loaded.reason.c_str();
+    session.advance(2.0);
+    EXPECT_EQ(session.controller().supervisor().state(), SupervisorState::Fault);
+    const std::vector<std::string> raised = alarmsAfter(session.controller().supervisor(), before);
+    ASSERT_FALSE(raised.empty());
+    EXPECT_NE(raised.front().find("planner: coarse point 0 infeasible"), std::string::npos)
+        << raised.front();
 }
 
 }  // namespace
