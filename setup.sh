@@ -2,7 +2,8 @@
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt), builds with
 # CMake + Ninja (+ ccache), then either starts the main program or runs every test headless.
 #   ./setup.sh run [ARGS...]   build, then start the main program on the simulators (default)
-#   ./setup.sh test            build, then run the whole test suite headless (ctest)
+#   ./setup.sh test            build, then run the whole test suite headless (ctest), and the
+#                              concurrency tests under ThreadSanitizer
 #   ./setup.sh build           build only
 #   ./setup.sh tsan            build the concurrency tests (planner worker, SPSC ring, recorder
 #                              queues) with ThreadSanitizer in build-tsan and run them
@@ -36,6 +37,15 @@ build() {
   cmake --build --preset default
 }
 
+# The concurrency tests (planner worker, SPSC ring, recorder queues) under ThreadSanitizer.
+tsan() {
+  install_missing
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan
+  # The name filter is the tsan test preset's; halt on the first report, fail the run.
+  ctest --preset tsan --timeout 900 "$@"
+}
+
 mode="${1:-run}"
 [ $# -gt 0 ] && shift
 case "$mode" in
@@ -44,18 +54,15 @@ case "$mode" in
     build
     export QT_QPA_PLATFORM=offscreen
     ctest --preset default --timeout 600 "$@"
+    tsan
     ;;
-  tsan)
-    install_missing
-    cmake --preset tsan >/dev/null
-    cmake --build --preset tsan
-    # The name filter is the tsan test preset's; halt on the first report, fail the run.
-    ctest --preset tsan --timeout 900 "$@"
-    ;;
+  tsan) tsan "$@" ;;
   run)
     build
     mkdir -p out
-    exec ./build/app/m3ctl simulate --scenario paper-arc --out out/paper-arc "$@"
+    # A directory per run: a new run never replaces an earlier record.
+    exec ./build/app/m3ctl simulate --scenario paper-arc \
+      --out "out/paper-arc-$(date -u +%Y%m%dT%H%M%SZ)" "$@"
     ;;
   *) echo "usage: $0 {run|test|build|tsan}" >&2; exit 2 ;;
 esac

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "core/devices/DeviceUnits.hpp"
@@ -191,6 +192,11 @@ std::vector<FaultCase> cases() {
         {"tracker_beam_break_1s", spec(kTracker, M::BeamBreak, 1.0), Outcome::Hold, A::TrackerLost,
          "lock lost", 0.06, kStopMm},
     };
+}
+
+// GoogleTest names a failing case by its name, not by its bytes.
+void PrintTo(const FaultCase& c, std::ostream* out) {
+    *out << c.name;
 }
 
 class FaultMatrix : public ::testing::TestWithParam<FaultCase> {};
