@@ -95,32 +95,40 @@ void DeviceMonitor::inError(const devices::DeviceStatus& status, const char* dev
     add(AlarmCode::DeviceInError, 0, scratch_);
 }
 
+bool DeviceMonitor::frameArrived(Watch& watch, const devices::Result& read,
+                                 const devices::DeviceStatus& status, double timestampS,
+                                 double watchdogS, double nowS, const char* device,
+                                 const char* what) {
+    inError(status, device);
+    // Unconfigured devices refuse reads: nothing to watch yet.
+    if (status.state == devices::LifecycleState::Unconfigured) return false;
+    if (!read.ok()) {
+        if (read.code != devices::ResultCode::Refused) silent(watch, read, watchdogS, nowS, device);
+        return false;
+    }
+    silent(watch, read, watchdogS, nowS, device);
+    if (!std::isfinite(timestampS)) {
+        scratch_.format("%s: corrupt frame (time stamp not finite)", device);
+        add(AlarmCode::DeviceDataInvalid, 0, scratch_);
+        return false;
+    }
+    const double ageS = nowS - timestampS;
+    if (ageS > watchdogS) {
+        scratch_.format("%s %s %.3f s old (watchdog %.3f s)", device, what, ageS, watchdogS);
+        add(AlarmCode::DeviceDataStale, 0, scratch_);
+        return false;
+    }
+    return true;
+}
+
 bool DeviceMonitor::checkDrives(const devices::Result& read,
                                 const devices::CableDrivesFeedback& feedback,
                                 const devices::DeviceStatus& status,
                                 const std::array<std::int64_t, kCableCount>& orderedSinceLastRead,
                                 double nowS) {
-    inError(status, kCard);
-    // Unconfigured devices refuse reads: nothing to watch yet.
-    if (status.state == devices::LifecycleState::Unconfigured) return false;
-    if (!read.ok()) {
-        if (read.code != devices::ResultCode::Refused)
-            silent(drivesWatch_, read, settings_.drivesWatchdogS, nowS, kCard);
+    if (!frameArrived(drivesWatch_, read, status, feedback.timestampS, settings_.drivesWatchdogS,
+                      nowS, kCard, "counters"))
         return false;
-    }
-    silent(drivesWatch_, read, settings_.drivesWatchdogS, nowS, kCard);
-    if (!std::isfinite(feedback.timestampS)) {
-        scratch_.format("%s: corrupt frame (time stamp not finite)", kCard);
-        add(AlarmCode::DeviceDataInvalid, 0, scratch_);
-        return false;
-    }
-    const double ageS = nowS - feedback.timestampS;
-    if (ageS > settings_.drivesWatchdogS) {
-        scratch_.format("%s counters %.3f s old (watchdog %.3f s)", kCard, ageS,
-                        settings_.drivesWatchdogS);
-        add(AlarmCode::DeviceDataStale, 0, scratch_);
-        return false;
-    }
     bool good = true;
     for (int i = 0; i < kCableCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -191,26 +199,9 @@ bool DeviceMonitor::checkLegs(const devices::Result& read, const devices::Stewar
                               const devices::DeviceStatus& status,
                               const std::array<std::int64_t, kLegCount>& commandedCounts,
                               bool streaming, double nowS) {
-    inError(status, kMotionController);
-    if (status.state == devices::LifecycleState::Unconfigured) return false;
-    if (!read.ok()) {
-        if (read.code != devices::ResultCode::Refused)
-            silent(legsWatch_, read, settings_.legsWatchdogS, nowS, kMotionController);
+    if (!frameArrived(legsWatch_, read, status, feedback.timestampS, settings_.legsWatchdogS, nowS,
+                      kMotionController, "feedback"))
         return false;
-    }
-    silent(legsWatch_, read, settings_.legsWatchdogS, nowS, kMotionController);
-    if (!std::isfinite(feedback.timestampS)) {
-        scratch_.format("%s: corrupt frame (time stamp not finite)", kMotionController);
-        add(AlarmCode::DeviceDataInvalid, 0, scratch_);
-        return false;
-    }
-    const double ageS = nowS - feedback.timestampS;
-    if (ageS > settings_.legsWatchdogS) {
-        scratch_.format("%s feedback %.3f s old (watchdog %.3f s)", kMotionController, ageS,
-                        settings_.legsWatchdogS);
-        add(AlarmCode::DeviceDataStale, 0, scratch_);
-        return false;
-    }
     bool good = true;
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);

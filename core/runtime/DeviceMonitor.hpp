@@ -89,6 +89,11 @@ class DeviceMonitor {
     bool silent(Watch& watch, const devices::Result& result, double watchdogS, double nowS,
                 const char* device);
     void inError(const devices::DeviceStatus& status, const char* device);
+    /// What every frame passes first: an answer within the watchdog, a finite time stamp no
+    /// older than the watchdog (and the device's Error state reported). True: examine it.
+    bool frameArrived(Watch& watch, const devices::Result& read,
+                      const devices::DeviceStatus& status, double timestampS, double watchdogS,
+                      double nowS, const char* device, const char* what);
 
     DeviceMonitorSettings settings_;
     std::array<ReportedCondition, SafetyInputs::kMaxReported> found_{};

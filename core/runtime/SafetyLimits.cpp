@@ -11,17 +11,10 @@ SafetyLimits SafetyLimits::fromConfig(const Config& config) {
     limits.maxTensionN = config.cable.maxTensionN;
     limits.legGeometry = StewartGeometry::fromConfig(config.stewart);
     limits.legFollowingErrorLimitM = 0.5 * config.devices.stewartController.followingErrorLimitM;
-    const SupervisionConfig& sv = config.supervision;
-    limits.winchFollowingErrorLimitM = sv.winchFollowingErrorLimitM;
+    limits.supervision = config.supervision;
     limits.trackerMaxAgeS = config.devices.poseTracker.watchdogS;
     limits.drivesWatchdogS = config.devices.cableDrives.watchdogS;
     limits.legsWatchdogS = config.devices.stewartController.watchdogS;
-    limits.trackerJumpLimitM = sv.trackerJumpLimitM;
-    limits.cabinMaxAccelMPerS2 = sv.cabinMaxAccelMPerS2;
-    limits.trackerMaxDeviationM = sv.trackerMaxDeviationM;
-    limits.trackerMaxDeviationRad = sv.trackerMaxDeviationRad;
-    limits.trackerMaxDeviationRateMPerS = sv.trackerMaxDeviationRateMPerS;
-    limits.trackerDeviationWindowS = sv.trackerDeviationWindowS;
     const double motorPulseHz = config.winch.maxMotorRpm / 60.0 * config.winch.encoderPulsesPerRev;
     limits.winchMaxPulseHz =
         std::min(motorPulseHz, config.devices.cableDrives.channelMaxFrequencyHz);
@@ -56,17 +49,18 @@ bool SafetyLimits::validate(SafetyText& reason) const {
         reason.format("measured rate factor %g must be at least 1", measuredRateFactor);
         return false;
     }
-    if (!positive(winchFollowingErrorLimitM, "winch following error")) return false;
+    const SupervisionConfig& sv = supervision;
+    if (!positive(sv.winchFollowingErrorLimitM, "winch following error")) return false;
     if (!positive(legFollowingErrorLimitM, "leg following error")) return false;
     if (!positive(trackerMaxAgeS, "tracker max age")) return false;
     if (!positive(drivesWatchdogS, "cable drives watchdog")) return false;
     if (!positive(legsWatchdogS, "motion controller watchdog")) return false;
-    if (!positive(trackerJumpLimitM, "tracker jump limit")) return false;
-    if (!positive(cabinMaxAccelMPerS2, "cabin max acceleration")) return false;
-    if (!positive(trackerMaxDeviationM, "tracker max deviation")) return false;
-    if (!positive(trackerMaxDeviationRad, "tracker max rotation deviation")) return false;
-    if (!positive(trackerMaxDeviationRateMPerS, "tracker max deviation rate")) return false;
-    if (!positive(trackerDeviationWindowS, "tracker deviation window")) return false;
+    if (!positive(sv.trackerJumpLimitM, "tracker jump limit")) return false;
+    if (!positive(sv.cabinMaxAccelMPerS2, "cabin max acceleration")) return false;
+    if (!positive(sv.trackerMaxDeviationM, "tracker max deviation")) return false;
+    if (!positive(sv.trackerMaxDeviationRad, "tracker max rotation deviation")) return false;
+    if (!positive(sv.trackerMaxDeviationRateMPerS, "tracker max deviation rate")) return false;
+    if (!positive(sv.trackerDeviationWindowS, "tracker deviation window")) return false;
     if (trackerFrozenSamples < 2) {
         reason.format("tracker frozen samples %d must be at least 2", trackerFrozenSamples);
         return false;

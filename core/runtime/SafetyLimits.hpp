@@ -24,10 +24,11 @@ struct SafetyLimits {
     /// overshoots the commanded (gated) profile a little while following, and differentiated
     /// encoder counts are noisy. Commands are gated at the limits themselves.
     double measuredRateFactor = 1.25;
-    /// Commanded minus measured cable length, per winch (supervision.*). The drive's own alarm
-    /// sits much further out (followingErrorLimitPulses, about 0.1 m of cable); this catches a
-    /// winch that stops following, or an encoder that lies, long before that.
-    double winchFollowingErrorLimitM = 0.005;
+    /// The configuration's supervision thresholds (winch following error, tracker plausibility
+    /// and agreement with the encoders). The winch following error: the drive's own alarm sits
+    /// much further out (followingErrorLimitPulses, about 0.1 m of cable); this catches a winch
+    /// that stops following, or an encoder that lies, long before that.
+    SupervisionConfig supervision;
     /// Commanded minus measured leg length, per leg; half of the controller's own trip.
     double legFollowingErrorLimitM = 0.001;
     /// Tracker data older than this (measurement time to now) is stale: about 16 samples at
@@ -38,13 +39,6 @@ struct SafetyLimits {
     /// The controller's watchdogs of the pulse card and the motion controller.
     double drivesWatchdogS = 0.01;
     double legsWatchdogS = 0.01;
-    /// Tracker plausibility and its agreement with the encoder-predicted cabin (supervision.*).
-    double trackerJumpLimitM = 0.002;
-    double cabinMaxAccelMPerS2 = 1.0;
-    double trackerMaxDeviationM = 0.08;
-    double trackerMaxDeviationRad = 0.1;
-    double trackerMaxDeviationRateMPerS = 0.0005;
-    double trackerDeviationWindowS = 4.0;
     /// This many consecutive identical samples (new sequence number, same pose to the bit)
     /// mean the tracker's output is frozen: with 5 µm of noise two real samples never agree.
     int trackerFrozenSamples = 10;

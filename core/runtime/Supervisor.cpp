@@ -469,9 +469,9 @@ void Supervisor::evaluate(const SafetyInputs& in) {
     }
     for (int i = 0; i < kCableCount; ++i) {
         const double error = std::abs(in.winchFollowingErrorM[i]);
-        if (error > limits_.winchFollowingErrorLimitM) {
+        if (error > limits_.supervision.winchFollowingErrorLimitM) {
             t.format("winch %d following error %.1f mm above the limit %.1f mm", i + 1, 1e3 * error,
-                     1e3 * limits_.winchFollowingErrorLimitM);
+                     1e3 * limits_.supervision.winchFollowingErrorLimitM);
             setCondition(AlarmCode::WinchFollowingError, i + 1, t);
         }
     }

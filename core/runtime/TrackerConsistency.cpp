@@ -27,19 +27,19 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
     const double angleRad = std::acos(std::clamp(0.5 * (turn.trace() - 1.0), -1.0, 1.0));
     if (!deviation.allFinite() || !std::isfinite(angleRad)) return;  // the estimator's business
     deviationM_ = deviation.norm();
-    if (deviationM_ > limits_.trackerMaxDeviationM) {
+    if (deviationM_ > limits_.supervision.trackerMaxDeviationM) {
         text_.format(
             "tracker's cabin %.1f mm from the encoder-predicted cabin (the model's stated error "
             "%.1f mm)",
-            1e3 * deviationM_, 1e3 * limits_.trackerMaxDeviationM);
+            1e3 * deviationM_, 1e3 * limits_.supervision.trackerMaxDeviationM);
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
         latched_ = true;
         return;
-    } else if (angleRad > limits_.trackerMaxDeviationRad) {
+    } else if (angleRad > limits_.supervision.trackerMaxDeviationRad) {
         text_.format(
             "tracker's cabin turned %.2f deg from the encoder-predicted cabin (the model's stated "
             "error %.2f deg)",
-            radToDeg(angleRad), radToDeg(limits_.trackerMaxDeviationRad));
+            radToDeg(angleRad), radToDeg(limits_.supervision.trackerMaxDeviationRad));
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
         latched_ = true;
         return;
@@ -64,7 +64,8 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
 
     // The largest change of the filtered deviation within the window ending now.
     const int span = std::min(
-        kHistory - 1, static_cast<int>(std::lround(limits_.trackerDeviationWindowS / kSampleS)));
+        kHistory - 1,
+        static_cast<int>(std::lround(limits_.supervision.trackerDeviationWindowS / kSampleS)));
     if (historyCount_ <= span) {
         windowChangeM_ = 0.0;
         return;
@@ -75,13 +76,14 @@ void TrackerConsistency::update(const Transform& measured, const Transform& pred
         change = std::max(change, (filtered_ - history_[static_cast<std::size_t>(index)]).norm());
     }
     windowChangeM_ = change;
-    const double allowedM = limits_.trackerMaxDeviationRateMPerS * limits_.trackerDeviationWindowS;
+    const double allowedM = limits_.supervision.trackerMaxDeviationRateMPerS *
+                            limits_.supervision.trackerDeviationWindowS;
     if (change > allowedM) {
         text_.format(
             "tracker's cabin moved %.2f mm against the encoder-predicted cabin within %.1f s "
             "(at most %.2f mm: %.2f mm/s)",
-            1e3 * change, limits_.trackerDeviationWindowS, 1e3 * allowedM,
-            1e3 * limits_.trackerMaxDeviationRateMPerS);
+            1e3 * change, limits_.supervision.trackerDeviationWindowS, 1e3 * allowedM,
+            1e3 * limits_.supervision.trackerMaxDeviationRateMPerS);
         out.report(AlarmCode::TrackerDisagreement, 0, text_);
         latched_ = true;
     }

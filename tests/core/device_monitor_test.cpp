@@ -240,7 +240,7 @@ TEST_F(TrackerConsistencyTest, ADriftFasterThanTheBoundIsSeenWithinItsWindow) {
 TEST_F(TrackerConsistencyTest, ASlowDriftIsSeenOnlyWhenItPassesTheModelsStatedError) {
     // 0.4 mm/s: below the rate bound, seen when the deviation reaches 80 mm (200 s).
     const double at = firstAlarmS(260.0, [](double t) { return Vec3(0.0, 0.0004 * t, 0.0); });
-    EXPECT_NEAR(at, limits.trackerMaxDeviationM / 0.0004, 1.0);
+    EXPECT_NEAR(at, limits.supervision.trackerMaxDeviationM / 0.0004, 1.0);
 }
 
 }  // namespace
