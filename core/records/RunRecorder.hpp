@@ -5,7 +5,7 @@
 // and the call returns; it never waits, never allocates, never touches SQLite. When the queue
 // is full the row is dropped and counted. The writer thread drains the queue into the
 // database in batched transactions, committing at least every commitIntervalS of wall time
-// (0.25 s) and every commitRows rows, in WAL mode with synchronous=NORMAL: a committed batch is
+// (0.15 s) and every commitRows rows, in WAL mode with synchronous=NORMAL: a committed batch is
 // in the WAL file as soon as COMMIT returns, so a process killed with SIGKILL loses at most
 // what was still queued or in the open batch — under a second at any rate the writer keeps
 // up with. (A power cut may lose more: WAL is synced only at checkpoints.) close() folds the
@@ -70,7 +70,7 @@ struct RunHeader {
 
 struct RunRecorderOptions {
     std::size_t queueCapacity = 16384;  ///< rows; a power of two (about 5 s of a 330 Hz loop)
-    double commitIntervalS = 0.25;      ///< wall time between commits at the latest
+    double commitIntervalS = 0.15;      ///< wall time between commits at the latest
     std::size_t commitRows = 8192;      ///< rows per transaction at the most
     double idleSleepS = 0.002;          ///< the writer's nap when the queue is empty
     double busyTimeoutS = 10.0;         ///< wait this long for a database lock held elsewhere

@@ -406,7 +406,7 @@ TEST(M3ctlRecords, SigkillLosesAFractionOfASecondAndNeverTheIntegrity) {
         const double lostS = epochS + (killUnixS - epochUnixS) - times.back();
         std::printf("kill %d: the last row is %.3f s before the kill\n", k + 1, lostS);
         EXPECT_GT(lostS, -0.02);
-        EXPECT_LT(lostS, 0.5);  // commits every 0.25 s
+        EXPECT_LT(lostS, 0.3);  // commits every 0.15 s
     }
     // The killed run's record stays where it was: refused as an earlier record, or replaced.
     const Exit refused = m3ctl(hold(dir));

@@ -253,7 +253,7 @@ TEST(RunRecorder, DatabaseIsInWalMode) {
     EXPECT_FALSE(fs::exists(path.string() + "-wal"));
 }
 
-// Without any flush, rows reach the database within the commit interval (0.25 s).
+// Without any flush, rows reach the database within the commit interval (0.15 s).
 TEST(RunRecorder, BatchesAreCommittedWithinTheInterval) {
     const fs::path path = freshPath("batches.sqlite");
     RunRecorder recorder(path, testHeader("batches"));
