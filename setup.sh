@@ -2,11 +2,11 @@
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt), builds with
 # CMake + Ninja (+ ccache), then either starts the main program or runs every test headless.
 #   ./setup.sh run [ARGS...]   build, then start the main program on the simulators (default)
-#   ./setup.sh test            build, then run the whole test suite headless (ctest), and the
-#                              concurrency tests under ThreadSanitizer
+#   ./setup.sh test            build, then run the whole test suite headless (ctest), the
+#                              concurrency tests under ThreadSanitizer and the fault tests
+#                              under UndefinedBehaviorSanitizer
 #   ./setup.sh build           build only
-#   ./setup.sh tsan            build the concurrency tests (planner worker, SPSC ring, recorder
-#                              queues) with ThreadSanitizer in build-tsan and run them
+#   ./setup.sh tsan | ubsan    one of the sanitized test runs alone
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -37,13 +37,17 @@ build() {
   cmake --build --preset default
 }
 
-# The concurrency tests (planner worker, SPSC ring, recorder queues) under ThreadSanitizer.
-tsan() {
+# tsan: the concurrency tests (planner worker, SPSC ring, recorder queues) under
+# ThreadSanitizer; ubsan: the fault tests (fault matrix, device monitor, estimator, supervisor)
+# under UndefinedBehaviorSanitizer. Each preset builds only its tests and filters them by name;
+# the first report halts and fails the run.
+sanitized() {
+  local preset="$1"
+  shift
   install_missing
-  cmake --preset tsan >/dev/null
-  cmake --build --preset tsan
-  # The name filter is the tsan test preset's; halt on the first report, fail the run.
-  ctest --preset tsan --timeout 900 "$@"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset"
+  ctest --preset "$preset" --timeout 900 "$@"
 }
 
 mode="${1:-run}"
@@ -54,9 +58,10 @@ case "$mode" in
     build
     export QT_QPA_PLATFORM=offscreen
     ctest --preset default --timeout 600 "$@"
-    tsan
+    sanitized tsan
+    sanitized ubsan
     ;;
-  tsan) tsan "$@" ;;
+  tsan | ubsan) sanitized "$mode" "$@" ;;
   run)
     build
     mkdir -p out
@@ -64,5 +69,5 @@ case "$mode" in
     exec ./build/app/m3ctl simulate --scenario paper-arc \
       --out "out/paper-arc-$(date -u +%Y%m%dT%H%M%SZ)" "$@"
     ;;
-  *) echo "usage: $0 {run|test|build|tsan}" >&2; exit 2 ;;
+  *) echo "usage: $0 {run|test|build|tsan|ubsan}" >&2; exit 2 ;;
 esac

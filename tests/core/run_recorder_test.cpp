@@ -344,9 +344,15 @@ TEST(RunRecorder, OverflowIsCountedWithoutBlocking) {
     const RunReader reader(path);
     EXPECT_EQ(reader.rowCount("measurements"), accepted);
     EXPECT_EQ(reader.run().rowsDropped, kRows - accepted);
-    // What was kept is the oldest, in order.
+    // What was kept is the oldest, in order: the 64 the queue held, and the one the writer may
+    // have taken before it stuck, which on a slow (sanitized) build can be a later row if the
+    // writer started only once the queue was full.
     const std::vector<double> times = reader.series("measurements", "t_s");
-    for (int k = 0; k < accepted; ++k) EXPECT_EQ(times[k], k * 0.001);
+    ASSERT_EQ(times.size(), static_cast<std::size_t>(accepted));
+    for (int k = 0; k < 64; ++k) EXPECT_EQ(times[k], k * 0.001);
+    if (accepted == 65) {
+        EXPECT_GT(times[64], times[63]);
+    }
 }
 
 // Several producers at once (control loop, planner worker, console): nothing lost with room in

@@ -96,9 +96,11 @@ constexpr auto kNaN = sim::GarbageKind::NotANumber;
 constexpr auto kFar = sim::GarbageKind::OutOfRange;
 constexpr double kForever = sim::kUntilCleared;
 // The bounds: from a single fault to standstill the feed leaves its path by at most
-// 5 mm; a fault the machine rides through keeps it within 2 mm.
-constexpr double kStopMm = 5.0;
-constexpr double kRideMm = 2.0;
+// 5 mm; a fault the machine rides through keeps it within 2 mm. Measured far inside them
+// (0.23-0.25 mm to a stop, 0.06 mm ridden through), so the cases hold to about twice what they
+// measure: a regression shows long before the bounds are crossed.
+constexpr double kStopMm = 0.5;
+constexpr double kRideMm = 0.2;
 
 std::vector<FaultCase> cases() {
     using M = sim::FaultMode;
@@ -114,11 +116,11 @@ std::vector<FaultCase> cases() {
         {"cable_off_2s", spec(kCable, M::Off, 2.0), Outcome::Stop, A::DeviceInError,
          "pulse card in error: pulse card not answering", 0.01, kStopMm},
         {"cable_stuck_all", spec(kCable, M::Stuck), Outcome::Stop, A::FeedbackContradicts,
-         "encoder frozen", 1.0, kStopMm},
+         "encoder frozen", 0.25, kStopMm},
         {"cable_stuck_2s", spec(kCable, M::Stuck, 2.0), Outcome::Stop, A::FeedbackContradicts,
-         "encoder frozen", 1.0, kStopMm},
+         "encoder frozen", 0.25, kStopMm},
         {"cable_stuck_winch1", spec(kCable, M::Stuck, kForever, 0), Outcome::Stop,
-         A::FeedbackContradicts, "winch 1 encoder frozen", 2.0, kStopMm},
+         A::FeedbackContradicts, "winch 1 encoder frozen", 0.25, kStopMm},
         {"cable_garbage_nan", garbage(kCable, kNaN, kForever), Outcome::Stop, A::DeviceDataInvalid,
          "pulse card: corrupt frame", 0.01, kStopMm},
         {"cable_garbage_far_2s", garbage(kCable, kFar, 2.0), Outcome::Stop, A::DeviceDataInvalid,
@@ -128,11 +130,11 @@ std::vector<FaultCase> cases() {
         {"cable_wrong_10mm_winch4", wrong(kCable, 10.0 * w, 0.0, 3), Outcome::Stop,
          A::FeedbackContradicts, "winch 4 encoder jumped 10.0", 0.01, kStopMm},
         {"cable_drift_1mm_per_s", wrong(kCable, 0.0, 1.0 * w), Outcome::Stop,
-         A::WinchArrivalTimeout, "winches not at synchronised point", 6.0, kStopMm},
+         A::WinchArrivalTimeout, "winches not at synchronised point", 4.0, kStopMm},
         {"cable_delayed_0.5s", delayed(kCable, 0.5), Outcome::Stop, A::DeviceDataStale,
          "pulse card counters", 0.01, kStopMm},
         {"cable_intermittent_60pct", intermittent(kCable, 0.6, kForever), Outcome::Stop,
-         A::DeviceNotResponding, "pulse card not answering", 1.0, kStopMm},
+         A::DeviceNotResponding, "pulse card not answering", 0.1, kStopMm},
         {"cable_intermittent_5pct_10s", intermittent(kCable, 0.05, 10.0), Outcome::RideThrough,
          A::DeviceNotResponding, "", 0.0, kRideMm},
         {"cable_winch_fault", spec(kCable, M::WinchFault, kForever, 2), Outcome::Stop,
@@ -160,7 +162,7 @@ std::vector<FaultCase> cases() {
         {"legs_delayed_0.5s", delayed(kLegs, 0.5), Outcome::Stop, A::DeviceDataStale,
          "motion controller feedback", 0.01, kStopMm},
         {"legs_intermittent_60pct", intermittent(kLegs, 0.6, kForever), Outcome::Stop,
-         A::DeviceNotResponding, "motion controller not answering", 1.0, kStopMm},
+         A::DeviceNotResponding, "motion controller not answering", 0.1, kStopMm},
         {"legs_intermittent_5pct_10s", intermittent(kLegs, 0.05, 10.0), Outcome::RideThrough,
          A::DeviceNotResponding, "", 0.0, kRideMm},
         {"legs_overload", overload, Outcome::Stop, A::LegDriveFault, "leg 4 drive fault", 0.2,
@@ -181,10 +183,11 @@ std::vector<FaultCase> cases() {
          "outside the workspace", 0.06, kStopMm},
         {"tracker_wrong_10mm", wrong(kTracker, 0.010, 0.0), Outcome::Hold, A::TrackerRejected,
          "farther from the predicted cabin", 0.06, kStopMm},
+        // Below the jump limit a step is taken as the cabin's motion: it passes to the feed.
         {"tracker_wrong_1mm", wrong(kTracker, 0.001, 0.0), Outcome::RideThrough, A::TrackerRejected,
-         "", 0.0, kRideMm},
+         "", 0.0, 1.3},
         {"tracker_drift_1mm_per_s", wrong(kTracker, 0.0, 0.001), Outcome::Hold,
-         A::TrackerDisagreement, "against the encoder-predicted cabin", 2.5, kStopMm},
+         A::TrackerDisagreement, "against the encoder-predicted cabin", 2.0, 1.5},
         {"tracker_delayed_0.5s", delayed(kTracker, 0.5), Outcome::Hold, A::TrackerStale, "stale",
          0.06, kStopMm},
         {"tracker_intermittent_30pct_10s", intermittent(kTracker, 0.3, 10.0), Outcome::RideThrough,
