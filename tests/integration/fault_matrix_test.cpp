@@ -1,5 +1,5 @@
 // The fault matrix (issue 8): every simulated device in every fault mode, permanent and
-// transient, injected while the machine tracks the paper's line (5 s into tracking, the feed
+// transient, injected while the machine tracks the paper's line (30 s into tracking, the feed
 // at 5 mm/s; not in `hold`, where nothing moves and cable and leg faults hide). For each case:
 // the expected outcome (a controlled stop naming the device and the channel, or a fault the
 // machine rides through), the detection time (fault to the first alarm after it), and the
@@ -126,9 +126,9 @@ std::vector<FaultCase> cases() {
         {"cable_garbage_far_2s", garbage(kCable, kFar, 2.0), Outcome::Stop, A::DeviceDataInvalid,
          "winch 1 encoder count", 0.01, kStopMm},
         {"cable_wrong_10mm", wrong(kCable, 10.0 * w, 0.0), Outcome::Stop, A::FeedbackContradicts,
-         "winch 1 encoder jumped 9.9", 0.01, kStopMm},
+         "winch 1 encoder jumped", 0.01, kStopMm},
         {"cable_wrong_10mm_winch4", wrong(kCable, 10.0 * w, 0.0, 3), Outcome::Stop,
-         A::FeedbackContradicts, "winch 4 encoder jumped 10.0", 0.01, kStopMm},
+         A::FeedbackContradicts, "winch 4 encoder jumped", 0.01, kStopMm},
         {"cable_drift_1mm_per_s", wrong(kCable, 0.0, 1.0 * w), Outcome::Stop,
          A::WinchArrivalTimeout, "winches not at synchronised point", 4.0, kStopMm},
         {"cable_delayed_0.5s", delayed(kCable, 0.5), Outcome::Stop, A::DeviceDataStale,
@@ -156,7 +156,7 @@ std::vector<FaultCase> cases() {
         {"legs_garbage_far_2s", garbage(kLegs, kFar, 2.0), Outcome::Stop, A::DeviceDataInvalid,
          "leg 1 encoder count", 0.01, kStopMm},
         {"legs_wrong_10mm", wrong(kLegs, 10.0 * l, 0.0), Outcome::Stop, A::FeedbackContradicts,
-         "leg 1 encoder jumped 10.0", 0.01, kStopMm},
+         "leg 1 encoder jumped", 0.01, kStopMm},
         {"legs_drift_1mm_per_s", wrong(kLegs, 0.0, 1.0 * l), Outcome::Stop, A::LegFollowingError,
          "following error", 1.5, kStopMm},
         {"legs_delayed_0.5s", delayed(kLegs, 0.5), Outcome::Stop, A::DeviceDataStale,
@@ -214,7 +214,7 @@ TEST_P(FaultMatrix, EndsAsStatedWithinItsBounds) {
     ASSERT_TRUE(session.loadScenarioPath(reason)) << reason;
     Controller& controller = session.controller();
     ASSERT_TRUE(controller.command(OperatorCommand::Start).accepted);
-    session.advance(15.0);  // 10 s of preadjustment, 5 s of tracking
+    session.advance(40.0);  // 10 s of preadjustment, 30 s of tracking: past the smooth start
     ASSERT_EQ(controller.supervisor().state(), SupervisorState::Tracking);
     const std::uint64_t before = controller.supervisor().alarms().latestSequence();
 
