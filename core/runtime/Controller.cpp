@@ -89,7 +89,10 @@ void Controller::stopWinches() {
     // again when the winches may move (commandOwedPulses), so no length is lost by a hold.
     devices::CableDrivesFeedback before;
     const bool known = drives_.read(before).ok() && std::isfinite(before.timestampS);
-    drives_.stop();
+    // An active card must take the stop; one in Error or inactive emits nothing anyway.
+    const bool active = drives_.status().state == devices::LifecycleState::Active;
+    const devices::Result stopped = drives_.stop();
+    if (active) monitor_.noteDrivesCommand(stopped, clock_.nowS(), "the stop");
     monitor_.drivesStopped();
     if (known) {
         for (int i = 0; i < kCableCount; ++i) {
@@ -102,6 +105,13 @@ void Controller::stopWinches() {
     }
     partRatePulsesPerS_.fill(0.0);  // nothing pending any more
     owedStretchActive_ = false;     // what is owed now goes out on the next stretch
+}
+
+void Controller::disableLegs() {
+    // An active motion controller must take it; one in Error has its amplifiers off already.
+    const bool active = legs_.status().state == devices::LifecycleState::Active;
+    const devices::Result disabled = legs_.disable();
+    if (active) monitor_.noteLegsCommand(disabled, clock_.nowS(), "the disable");
 }
 
 void Controller::refuse(const SafetyText& reason) {
@@ -124,7 +134,7 @@ CommandResult Controller::command(OperatorCommand command) {
         case OperatorCommand::Disable:
         case OperatorCommand::EStop:
             stopWinches();
-            legs_.disable();
+            disableLegs();
             if (worker_ && command == OperatorCommand::EStop) worker_->stop();
             break;
         case OperatorCommand::Home: {
@@ -793,7 +803,7 @@ void Controller::cycle() {
     supervisor_.check(in, now, verdict);
     if (before != verdict.state) {
         if (!verdict.allowWinchMotion) stopWinches();
-        if (!verdict.drivesEnabled) legs_.disable();
+        if (!verdict.drivesEnabled) disableLegs();
     }
 
     // Judge and wait: the feed's clock runs only while tracking.

@@ -142,6 +142,8 @@ class Controller {
     void superviseArrival(SafetyInputs& in);
     /// The winches stop where they are (the card discards what is pending).
     void stopWinches();
+    /// The legs' amplifiers off, brakes on.
+    void disableLegs();
     void takePlans();
     void updateArrival();
     /// Winch orders the feed's progress has made due (see commandWinchPart).

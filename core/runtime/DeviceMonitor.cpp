@@ -266,7 +266,8 @@ void DeviceMonitor::checkTracker(const devices::Result& latest, const devices::D
            settings_.trackerWatchdogS, nowS, kTracker);
 }
 
-void DeviceMonitor::noteDrivesCommand(const devices::Result& result, double nowS) {
+void DeviceMonitor::noteDrivesCommand(const devices::Result& result, double nowS,
+                                      const char* what) {
     if (result.code == devices::ResultCode::NoResponse) {
         silent(drivesWatch_, result, settings_.drivesWatchdogS, nowS, kCard);
         return;
@@ -275,11 +276,11 @@ void DeviceMonitor::noteDrivesCommand(const devices::Result& result, double nowS
         drivesWatch_.lastAnswerS = nowS;
         return;
     }
-    scratch_.format("%s refused a winch order: %s", kCard, result.reason.c_str());
+    scratch_.format("%s refused %s: %s", kCard, what, result.reason.c_str());
     add(AlarmCode::DeviceCommandFailed, 0, scratch_);
 }
 
-void DeviceMonitor::noteLegsCommand(const devices::Result& result, double nowS) {
+void DeviceMonitor::noteLegsCommand(const devices::Result& result, double nowS, const char* what) {
     if (result.code == devices::ResultCode::NoResponse) {
         silent(legsWatch_, result, settings_.legsWatchdogS, nowS, kMotionController);
         return;
@@ -288,7 +289,7 @@ void DeviceMonitor::noteLegsCommand(const devices::Result& result, double nowS) 
         legsWatch_.lastAnswerS = nowS;
         return;
     }
-    scratch_.format("%s refused the leg setpoints: %s", kMotionController, result.reason.c_str());
+    scratch_.format("%s refused %s: %s", kMotionController, what, result.reason.c_str());
     add(AlarmCode::DeviceCommandFailed, 0, scratch_);
 }
 

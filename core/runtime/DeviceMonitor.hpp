@@ -72,9 +72,11 @@ class DeviceMonitor {
                       double nowS);
 
     /// A command's result: a refusal is a condition at once; a lost message only once the
-    /// device's watchdog has run out without an answer.
-    void noteDrivesCommand(const devices::Result& result, double nowS);
-    void noteLegsCommand(const devices::Result& result, double nowS);
+    /// device's watchdog has run out without an answer. `what` names the command in the text.
+    void noteDrivesCommand(const devices::Result& result, double nowS,
+                           const char* what = "a winch order");
+    void noteLegsCommand(const devices::Result& result, double nowS,
+                         const char* what = "the leg setpoints");
 
     /// The conditions found since the last call (command results included) go to `out`.
     void reportInto(SafetyInputs& out);

@@ -183,6 +183,10 @@ TEST_F(DeviceMonitorTest, ARefusedCommandIsAFaultAtOnceALostOneOnlyPastTheWatchd
         Result::failure(ResultCode::Fault, "command: pulse card in Error: winch 2 tripped"), 0.02);
     EXPECT_TRUE(has(conditions(), AlarmCode::DeviceCommandFailed,
                     "pulse card refused a winch order: command: pulse card in Error"));
+    monitor.noteDrivesCommand(Result::failure(ResultCode::Refused, "stop: channel 3 jammed"), 0.02,
+                              "the stop");
+    EXPECT_TRUE(has(conditions(), AlarmCode::DeviceCommandFailed,
+                    "pulse card refused the stop: stop: channel 3 jammed"));
     status.state = devices::LifecycleState::Error;
     status.errorReason.assign("winch 2 tripped");
     readDrives(0.03);
