@@ -620,7 +620,8 @@ void Controller::beginPreadjust(double nowS) {
     }
 }
 
-void Controller::superviseTracker(double nowS, const TrackerHealth& health, SafetyInputs& in) {
+void Controller::superviseTracker(double nowS, const TrackerHealth& health,
+                                  const Transform* measured, SafetyInputs& in) {
     const SafetyLimits& limits = supervisor_.limits();
     // Rejections that have left the estimator without data for longer than the watchdog (the
     // moment the data turn stale): the reason of the hold is why they were rejected.
@@ -633,9 +634,7 @@ void Controller::superviseTracker(double nowS, const TrackerHealth& health, Safe
     }
     // Against the encoder-predicted cabin: the plan at the feed's progress, while one is loaded
     // and the estimator has the cabin.
-    CabinPrediction measured;
-    if (!plan_ || snapshot_.cabinTarget == Vec6::Zero() || !health.hasData ||
-        !estimator_.predict(nowS, measured)) {
+    if (!plan_ || snapshot_.cabinTarget == Vec6::Zero() || measured == nullptr) {
         consistency_.reset();
         return;
     }
@@ -655,7 +654,7 @@ void Controller::superviseTracker(double nowS, const TrackerHealth& health, Safe
                     predicted.linear();
         }
     }
-    consistency_.update(measured.pose, predicted, nowS, in);
+    consistency_.update(*measured, predicted, nowS, in);
     snapshot_.trackerDeviationM = consistency_.deviationM();
     snapshot_.trackerDeviationChangeM = consistency_.windowChangeM();
 }
@@ -762,7 +761,11 @@ void Controller::cycle() {
     SafetyInputs in;
     monitor_.reportInto(in);
     const TrackerHealth health = estimator_.health(now);
-    superviseTracker(now, health, in);
+    // The cabin now, as the tracker sees it: once a cycle, for the supervisor and the check
+    // against the encoders.
+    CabinPrediction cabinNow;
+    const bool haveCabinNow = estimator_.predict(now, cabinNow);
+    superviseTracker(now, health, haveCabinNow ? &cabinNow.pose : nullptr, in);
     superviseArrival(in);
     if (planFailed_ && plan_) in.report(AlarmCode::PlanInfeasible, 0, planFailure_);
     in.trackerAcquired = health.hasData;
@@ -772,8 +775,7 @@ void Controller::cycle() {
         health.locked || (health.hasData && health.ageS <= supervisor_.limits().trackerMaxAgeS);
     in.trackerAgeS = health.ageS;
     in.trackerRepeatedSamples = health.repeatedSamples;
-    CabinPrediction now_;
-    if (estimator_.predict(now, now_)) in.cabinPose = transformToPose(now_.pose);
+    if (haveCabinNow) in.cabinPose = transformToPose(cabinNow.pose);
     const CoarsePlan* current = planAt(std::max(0, snapshot_.sync.coarseIndex));
     for (int i = 0; i < kCableCount; ++i) {
         in.cableTensionN[i] = current != nullptr

@@ -136,9 +136,11 @@ class Controller {
 
   private:
     void readDevices(double nowS);
-    /// The tracker's health, its agreement with the encoder-predicted cabin, and the winches'
-    /// arrival at the synchronised point the feed waits at, as safety inputs.
-    void superviseTracker(double nowS, const TrackerHealth& health, SafetyInputs& in);
+    /// The tracker's health, its agreement with the encoder-predicted cabin (`measured`: the
+    /// estimator's cabin now, nullptr before the first sample), and the winches' arrival at
+    /// the synchronised point the feed waits at, as safety inputs.
+    void superviseTracker(double nowS, const TrackerHealth& health, const Transform* measured,
+                          SafetyInputs& in);
     void superviseArrival(SafetyInputs& in);
     /// The winches stop where they are (the card discards what is pending).
     void stopWinches();

@@ -145,9 +145,9 @@ planner:
 # Optional section: what the supervisor calls a fault beyond the devices' own alarms
 # (core/runtime/SafetyLimits, DeviceMonitor, TrackerConsistency). Defaults of Config.hpp.
 supervision:
-  # estimate: fault-free runs on the simulated plant keep commanded minus measured cable length
-  # below about 0.3 mm (servo lag at cruise); 5 mm is far beyond that and well inside the
-  # drive's own 105 mm alarm, so a lying encoder (10 mm bias) or a winch that stops is seen.
+  # estimate: a servo following pulses at the winches' few mm/s lags by a fraction of a
+  # millimetre (no fault-free scenario of the test suite trips 5 mm); well inside the drive's
+  # own 105 mm alarm, so a lying encoder (10 mm bias) or a winch that stops is seen.
   winch_following_error_limit_m: 0.005
   # estimate: after a run of outliers, a tracker sample is taken as the cabin's real motion only
   # within 2 mm of the prediction (400 x the tracker's 5 µm): larger steps are never followed,

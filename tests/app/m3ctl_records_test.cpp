@@ -23,37 +23,16 @@
 
 #include "core/records/RunReader.hpp"
 #include "core/records/Sqlite.hpp"
+#include "tests/core/ScratchFiles.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-fs::path testRoot() {
-    return fs::path(::testing::TempDir()) / ("m3ctl-records-" + std::to_string(::getpid()));
-}
-
-class TemporaryFiles : public ::testing::Environment {
-  public:
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(testRoot(), ignored);
-    }
-};
-const auto* const kTemporaryFiles = ::testing::AddGlobalTestEnvironment(new TemporaryFiles);
-
-fs::path freshDir(const std::string& name) {
-    const fs::path dir = testRoot() / name;
-    std::error_code ignored;
-    fs::remove_all(dir, ignored);
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string contents(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+const auto* const kScratch =
+    ::testing::AddGlobalTestEnvironment(new m3::test::ScratchFiles("m3ctl-records"));
+using m3::test::ScratchFiles;
 
 double unixNowS() {
     return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
@@ -75,7 +54,7 @@ class M3ctl {
   public:
     explicit M3ctl(const std::vector<std::string>& args) {
         static int serial = 0;
-        const fs::path logs = testRoot() / "logs";
+        const fs::path logs = ScratchFiles::root() / "logs";
         fs::create_directories(logs);
         const std::string tag = std::to_string(++serial);
         outPath_ = logs / ("out" + tag);
@@ -123,8 +102,8 @@ class M3ctl {
         done_ = true;
         if (WIFEXITED(status)) e.code = WEXITSTATUS(status);
         if (WIFSIGNALED(status)) e.signal = WTERMSIG(status);
-        e.out = contents(outPath_);
-        e.err = contents(errPath_);
+        e.out = m3::test::fileContents(outPath_);
+        e.err = m3::test::fileContents(errPath_);
         return e;
     }
 
@@ -183,7 +162,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
         if (name == ".m3-run.lock") continue;
-        files[name] = e.is_symlink() ? "<link>" : e.is_directory() ? "<dir>" : contents(e.path());
+        files[name] = e.is_symlink()     ? "<link>"
+                      : e.is_directory() ? "<dir>"
+                                         : m3::test::fileContents(e.path());
     }
     return files;
 }
@@ -227,7 +208,7 @@ void sleepS(double s) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(M3ctlRecords, RerunIsRefusedAndTheEarlierRecordKeptByteForByte) {
-    const fs::path dir = freshDir("rerun");
+    const fs::path dir = ScratchFiles::freshDir("rerun");
     const Exit first = m3ctl(hold(dir));
     ASSERT_EQ(first.code, 0) << first.err;
     expectWholeRecord(dir);
@@ -242,7 +223,7 @@ TEST(M3ctlRecords, RerunIsRefusedAndTheEarlierRecordKeptByteForByte) {
 }
 
 TEST(M3ctlRecords, OverwriteReplacesTheWholeRecordOnlyAtTheEnd) {
-    const fs::path dir = freshDir("overwrite");
+    const fs::path dir = ScratchFiles::freshDir("overwrite");
     ASSERT_EQ(m3ctl(hold(dir)).code, 0);
     // As if the earlier record had been a paper-line run's: a plot this run does not make.
     std::ofstream(dir / "preadjustment.png") << "an earlier plot";
@@ -271,7 +252,7 @@ TEST(M3ctlRecords, OverwriteReplacesTheWholeRecordOnlyAtTheEnd) {
 TEST(M3ctlRecords, TwoRunsIntoOneDirectoryNeverInterleave) {
     {
         // Started together: exactly one runs.
-        const fs::path dir = freshDir("race");
+        const fs::path dir = ScratchFiles::freshDir("race");
         M3ctl a(hold(dir, 60.0));
         M3ctl b(hold(dir, 60.0));
         const Exit ea = a.wait();
@@ -281,7 +262,7 @@ TEST(M3ctlRecords, TwoRunsIntoOneDirectoryNeverInterleave) {
         expectWholeRecord(dir);
     }
     // One runs, the other comes while it does: refused, naming the first's pid.
-    const fs::path dir = freshDir("overlap");
+    const fs::path dir = ScratchFiles::freshDir("overlap");
     M3ctl first(plus(hold(dir, 30.0), {"--real-time"}));
     ASSERT_FALSE(waitForRecord(dir).empty());
     const Exit second = m3ctl(hold(dir));
@@ -297,9 +278,9 @@ TEST(M3ctlRecords, TwoRunsIntoOneDirectoryNeverInterleave) {
 }
 
 TEST(M3ctlRecords, PlantedSymlinksAreNotFollowed) {
-    const fs::path dir = freshDir("planted");
-    const fs::path victim = testRoot() / "victim";
-    const fs::path nowhere = testRoot() / "nowhere";
+    const fs::path dir = ScratchFiles::freshDir("planted");
+    const fs::path victim = ScratchFiles::root() / "victim";
+    const fs::path nowhere = ScratchFiles::root() / "nowhere";
     std::ofstream(victim) << "the victim's bytes";
     fs::create_symlink(victim, dir / "run.sqlite");
     fs::create_symlink(victim, dir / "run.sqlite-wal");
@@ -312,26 +293,26 @@ TEST(M3ctlRecords, PlantedSymlinksAreNotFollowed) {
 
     const Exit replaced = m3ctl(plus(hold(dir), {"--overwrite"}));
     EXPECT_EQ(replaced.code, 0) << replaced.err;
-    EXPECT_EQ(contents(victim), "the victim's bytes");
+    EXPECT_EQ(m3::test::fileContents(victim), "the victim's bytes");
     EXPECT_FALSE(fs::exists(fs::symlink_status(nowhere)));
     expectWholeRecord(dir);
-    EXPECT_NO_THROW(nlohmann::json::parse(contents(dir / "summary.json")));
+    EXPECT_NO_THROW(nlohmann::json::parse(m3::test::fileContents(dir / "summary.json")));
 
     // A link where the run lock goes.
-    const fs::path locked = freshDir("planted-lock");
+    const fs::path locked = ScratchFiles::freshDir("planted-lock");
     fs::create_symlink(victim, locked / ".m3-run.lock");
     const Exit lock = m3ctl(plus(hold(locked), {"--overwrite"}));
     EXPECT_EQ(lock.code, 4) << lock.err;
     EXPECT_NE(lock.err.find("symbolic link"), std::string::npos) << lock.err;
 
     // m3ctl plant's CSV.
-    const fs::path csv = freshDir("planted-csv") / "plant.csv";
+    const fs::path csv = ScratchFiles::freshDir("planted-csv") / "plant.csv";
     fs::create_symlink(victim, csv);
     const Exit plant = m3ctl({"plant", "--duration", "0.2", "--out", csv.string()});
     EXPECT_EQ(plant.code, 0) << plant.err;
     EXPECT_FALSE(fs::is_symlink(csv));
-    EXPECT_EQ(contents(csv).rfind("time_s,", 0), 0u);
-    EXPECT_EQ(contents(victim), "the victim's bytes");
+    EXPECT_EQ(m3::test::fileContents(csv).rfind("time_s,", 0), 0u);
+    EXPECT_EQ(m3::test::fileContents(victim), "the victim's bytes");
 }
 
 TEST(M3ctlRecords, SigtermAndSigintStopTheRunAndCloseTheRecord) {
@@ -346,7 +327,8 @@ TEST(M3ctlRecords, SigtermAndSigintStopTheRunAndCloseTheRecord) {
     for (const Case& c : {Case{SIGTERM, "stopped by SIGTERM", {}, 600.0, 1.0},
                           Case{SIGINT, "stopped by SIGINT", {"--real-time"}, 30.0, 2.0}}) {
         SCOPED_TRACE(c.reason);
-        const fs::path dir = freshDir(std::string("signal-") + std::to_string(c.signal));
+        const fs::path dir =
+            ScratchFiles::freshDir(std::string("signal-") + std::to_string(c.signal));
         M3ctl run(plus(hold(dir, c.holdS), c.extra));
         ASSERT_FALSE(waitForRecord(dir).empty());
         const double delayS = randomIn(0.0, c.maxDelayS);
@@ -356,7 +338,8 @@ TEST(M3ctlRecords, SigtermAndSigintStopTheRunAndCloseTheRecord) {
         std::printf("%s %.3f s after the record was made\n", c.reason, delayS);
         EXPECT_EQ(e.code, 128 + c.signal) << e.err;
         EXPECT_NE(e.err.find(c.reason), std::string::npos) << e.err;
-        const nlohmann::json summary = nlohmann::json::parse(contents(dir / "summary.json"));
+        const nlohmann::json summary =
+            nlohmann::json::parse(m3::test::fileContents(dir / "summary.json"));
         EXPECT_EQ(e.json(), summary);
         EXPECT_FALSE(summary["completed"].get<bool>());
         EXPECT_EQ(summary["stop_reason"], c.reason);
@@ -375,7 +358,7 @@ TEST(M3ctlRecords, SigtermAndSigintStopTheRunAndCloseTheRecord) {
 }
 
 TEST(M3ctlRecords, SigkillLosesAFractionOfASecondAndNeverTheIntegrity) {
-    const fs::path dir = freshDir("sigkill");
+    const fs::path dir = ScratchFiles::freshDir("sigkill");
     constexpr int kKills = 3;
     for (int k = 0; k < kKills; ++k) {
         std::error_code ignored;
@@ -417,8 +400,8 @@ TEST(M3ctlRecords, SigkillLosesAFractionOfASecondAndNeverTheIntegrity) {
 }
 
 TEST(M3ctlRecords, RecordRateDecimatesTheFullRateTablesOnly) {
-    const fs::path full = freshDir("rate-full");
-    const fs::path decimated = freshDir("rate-10");
+    const fs::path full = ScratchFiles::freshDir("rate-full");
+    const fs::path decimated = ScratchFiles::freshDir("rate-10");
     const Exit a = m3ctl(hold(full, 5.0));
     const Exit b = m3ctl(plus(hold(decimated, 5.0), {"--record-rate", "10"}));
     ASSERT_EQ(a.code, 0) << a.err;

@@ -21,6 +21,7 @@
 #include "core/config/ConfigToYaml.hpp"
 #include "core/records/RunReader.hpp"
 #include "tests/core/AllocationCounter.hpp"
+#include "tests/core/ScratchFiles.hpp"
 #include "tests/core/TestConfig.hpp"
 
 namespace m3::records {
@@ -28,22 +29,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path testDirectory() {
-    return fs::temp_directory_path() / ("m3-run-recorder-test-" + std::to_string(::getpid()));
-}
-
-// Removes the test's databases when the run ends.
-class TemporaryFiles : public ::testing::Environment {
-  public:
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(testDirectory(), ignored);
-    }
-};
-const auto* const kTemporaryFiles = ::testing::AddGlobalTestEnvironment(new TemporaryFiles);
+const auto* const kScratch =
+    ::testing::AddGlobalTestEnvironment(new m3::test::ScratchFiles("m3-run-recorder-test"));
+using m3::test::ScratchFiles;
 
 fs::path freshPath(const std::string& name) {
-    const fs::path dir = testDirectory();
+    const fs::path dir = ScratchFiles::root();
     fs::create_directories(dir);
     const fs::path path = dir / name;
     std::error_code ignored;
