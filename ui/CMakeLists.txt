@@ -19,3 +19,8 @@ target_link_libraries(m3_ui_scene PUBLIC m3_ui_scene_model core Qt6::Widgets Qt6
 add_executable(m3-scene-demo scene/SceneDemo.cpp)
 target_link_libraries(m3-scene-demo PRIVATE m3_ui_scene core m3_warnings)
 target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The live plots' store and min/max decimation: plain C++, no Qt (ui/plots).
+add_library(m3_ui_plots_store STATIC plots/SeriesStore.cpp plots/MinMaxDecimator.cpp)
+target_include_directories(m3_ui_plots_store PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_plots_store PRIVATE m3_warnings)

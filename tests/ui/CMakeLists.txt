@@ -27,3 +27,8 @@ target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PRO
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The live plots (ui/plots): the store's decimation needs no display.
+add_executable(series_decimation_test series_decimation_test.cpp)
+target_link_libraries(series_decimation_test PRIVATE m3_ui_plots_store GTest::gtest GTest::gtest_main m3_warnings)
+gtest_discover_tests(series_decimation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)

@@ -1,0 +1,91 @@
+#pragma once
+// The live plots' memory of the whole run, for any number of float channels sharing one time
+// axis. Plain C++, no Qt.
+//
+// Two tiers, so that a run of any length costs bounded memory per hour: the last
+// `fullRateSpanS` (15 min by default: the longest window short of the whole run) at full rate,
+// 4 bytes per channel and 8 for the time per sample (21 channels at 330 Hz: 30 kB/s, 27 MB for
+// 15 min); older samples folded into buckets of `historyBucketS` (1 s) holding each channel's
+// min, max, first and last (21 channels: 1.2 MB per hour). Spikes survive the folding (min/max);
+// the full-rate samples of the history are gone (the CSV export gives the full-rate part only).
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "ui/plots/MinMaxDecimator.hpp"
+
+namespace m3::ui {
+
+class SeriesStore {
+  public:
+    struct Options {
+        double fullRateSpanS = 900.0;
+        double historyBucketS = 1.0;
+    };
+
+    explicit SeriesStore(std::size_t channelCount);
+    SeriesStore(std::size_t channelCount, Options options);
+
+    /// Appends one sample of every channel (NaN: no value for that channel, skipped when drawn).
+    /// Refused (false, counted) when the time is not after the last one, is not finite, or the
+    /// count of values is not the store's: the decimation relies on increasing time.
+    bool append(double timeS, std::span<const float> values);
+
+    std::size_t channelCount() const { return channelCount_; }
+    bool empty() const { return fullRateSize() == 0 && history_.empty(); }
+    /// Full-rate samples held.
+    std::size_t fullRateSize() const { return timesS_.size() - head_; }
+    std::size_t historyBucketCount() const { return history_.size(); }
+    std::size_t rejectedCount() const { return rejected_; }
+    /// The earliest and latest times held (history included); 0 when empty.
+    double firstTimeS() const;
+    double lastTimeS() const;
+    /// From here on the samples are at full rate (lastTimeS() when none).
+    double fullRateStartS() const;
+    const Options& options() const { return options_; }
+
+    /// Channel `channel` over [t0S, t1S] reduced to `columns` pixel columns: the history's
+    /// buckets and the full-rate samples alike; nothing for an empty window or no samples.
+    std::vector<ColumnExtent> decimate(std::size_t channel, double t0S, double t1S,
+                                       int columns) const;
+
+    /// The full-rate samples with t0S <= time <= t1S, as indices [first, second) for
+    /// timeAt/valueAt.
+    std::pair<std::size_t, std::size_t> fullRateRange(double t0S, double t1S) const;
+    double timeAt(std::size_t index) const { return timesS_[head_ + index]; }
+    float valueAt(std::size_t channel, std::size_t index) const {
+        return values_[channel][head_ + index];
+    }
+
+    void clear();
+    /// Bytes held by the samples (capacity, not size: what the process pays).
+    std::size_t memoryBytes() const;
+
+  private:
+    struct Reduced {
+        float min;
+        float max;
+        float first;
+        float last;
+    };
+    struct Bucket {
+        long long index;  // floor(time / historyBucketS)
+        double firstTimeS;
+        double lastTimeS;
+    };
+
+    void foldOldest();
+    void compact();
+
+    std::size_t channelCount_;
+    Options options_;
+    std::vector<double> timesS_;
+    std::vector<std::vector<float>> values_;
+    std::size_t head_ = 0;  // samples before head_ are folded into the history, to be compacted
+    std::vector<Bucket> history_;
+    std::vector<Reduced> historyValues_;  // history_.size() x channelCount_
+    std::size_t rejected_ = 0;
+};
+
+}  // namespace m3::ui
