@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "ui/plots/MinMaxDecimator.hpp"
@@ -48,7 +49,8 @@ TEST(MinMaxDecimator, OneSampleSpikeSurvivesEveryWidth) {
         for (const auto& c : columns) {
             if (c.max == 1000.0F) {
                 ++spikes;
-                EXPECT_NEAR(c.maxTimeS, 12345 / kRateHz, 1e-9);
+                // Wide windows read 32-sample blocks: the spike is placed within its block.
+                EXPECT_NEAR(c.maxTimeS, 12345 / kRateHz, width < 150 ? 32 / kRateHz : 1e-9);
                 EXPECT_FLOAT_EQ(c.min, width < count ? 0.0F : 1000.0F);
             }
         }
@@ -96,6 +98,39 @@ TEST(MinMaxDecimator, EmptyWindowsGiveNothing) {
     EXPECT_EQ(store.fullRateRange(10.0, 20.0).first, store.fullRateRange(10.0, 20.0).second);
 }
 
+TEST(MinMaxDecimator, BlocksOfAWideWindowKeepEveryColumnsExtremesWithinOneColumn) {
+    // Noise of a 60 s window over 40 columns (495 samples each): decimated from the 32-sample
+    // blocks, compared with the samples one by one.
+    SeriesStore store(1);
+    std::uint32_t noise = 12345;
+    std::vector<float> samples;
+    for (int i = 0; i < 330 * 60; ++i) {
+        noise = noise * 1664525U + 1013904223U;
+        samples.push_back(static_cast<float>(noise >> 8) / 16777216.0F);
+        store.append(i / kRateHz, std::array<float, 1>{samples.back()});
+    }
+    const int width = 40;
+    const auto columns = store.decimate(0, 0.0, store.lastTimeS(), width);
+    ASSERT_EQ(columns.size(), static_cast<std::size_t>(width));
+    MinMaxDecimator bySample(0.0, store.lastTimeS(), width);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        bySample.add(static_cast<double>(i) / kRateHz, samples[i]);
+    }
+    ASSERT_EQ(bySample.columns().size(), static_cast<std::size_t>(width));
+    // A block's extremes land in the column of its first sample: each column's extremes are
+    // shown in it or the column before, and nothing is shown that its own samples or the next
+    // column's do not hold.
+    const auto& exact = bySample.columns();
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        const std::size_t before = c == 0 ? 0 : c - 1;
+        const std::size_t after = std::min(c + 1, columns.size() - 1);
+        EXPECT_LE(exact[c].max, std::max(columns[c].max, columns[before].max)) << c;
+        EXPECT_GE(exact[c].min, std::min(columns[c].min, columns[before].min)) << c;
+        EXPECT_LE(columns[c].max, std::max(exact[c].max, exact[after].max)) << c;
+        EXPECT_GE(columns[c].min, std::min(exact[c].min, exact[after].min)) << c;
+    }
+}
+
 TEST(SeriesStore, TimeMustIncrease) {
     SeriesStore store(2);
     const std::array<float, 2> values{1.0F, 2.0F};
@@ -138,7 +173,8 @@ TEST(SeriesStore, HistoryBeyondTheFullRateSpanKeepsMinAndMaxInBoundedMemory) {
     SeriesStore store(1, options);
     const int count = static_cast<int>(600 * kRateHz);  // 10 min
     for (int i = 0; i < count; ++i) {
-        const std::array<float, 1> value{i == 1000 ? -77.0F : (i == 2000 ? 88.0F : 1.0F)};
+        const std::array<float, 1> value{
+            i == 1000 ? -77.0F : (i == 2000 ? 88.0F : (i == count - 5000 ? 99.0F : 1.0F))};
         store.append(i / kRateHz, value);
     }
     EXPECT_NEAR(store.fullRateStartS(), store.lastTimeS() - 60.0, 0.01);
@@ -153,7 +189,14 @@ TEST(SeriesStore, HistoryBeyondTheFullRateSpanKeepsMinAndMaxInBoundedMemory) {
         lowest = std::min(lowest, c.min);
     }
     EXPECT_FLOAT_EQ(lowest, -77.0F);
-    EXPECT_FLOAT_EQ(maxOf(whole), 88.0F);
+    EXPECT_FLOAT_EQ(maxOf(whole), 99.0F);
+    // The last minute over 10 columns reads the blocks, after the front was erased many times.
+    const auto lastMinute = store.decimate(0, store.lastTimeS() - 60.0, store.lastTimeS(), 10);
+    EXPECT_EQ(lastMinute.size(), 10U);
+    EXPECT_FLOAT_EQ(maxOf(lastMinute), 99.0F);
+    for (const auto& c : lastMinute) {
+        EXPECT_FLOAT_EQ(c.min, 1.0F);
+    }
     // Memory: 60 s at full rate (12 B a sample here: 238 kB, at most twice that before the
     // folded front is erased, and the vectors' growth) and 540 buckets, not 10 min (2.4 MB).
     EXPECT_LT(store.memoryBytes(), 1'000'000U);

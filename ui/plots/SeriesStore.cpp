@@ -21,11 +21,41 @@ bool SeriesStore::append(double timeS, std::span<const float> values) {
     for (std::size_t c = 0; c < channelCount_; ++c) {
         values_[c].push_back(values[c]);
     }
+    addToBlock(values);
     while (head_ < timesS_.size() && timesS_[head_] < timeS - options_.fullRateSpanS) {
         foldOldest();
     }
     compact();
     return true;
+}
+
+namespace {
+
+void widen(float value, auto& reduced) {
+    if (std::isnan(value)) {
+        return;
+    }
+    if (std::isnan(reduced.first)) {
+        reduced = {value, value, value, value};
+    } else {
+        reduced.min = std::min(reduced.min, value);
+        reduced.max = std::max(reduced.max, value);
+        reduced.last = value;
+    }
+}
+
+}  // namespace
+
+void SeriesStore::addToBlock(std::span<const float> values) {
+    const std::size_t sample = base_ + timesS_.size() - 1;
+    if (sample % kBlockSamples == 0) {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        blockValues_.insert(blockValues_.end(), channelCount_, Reduced{nan, nan, nan, nan});
+    }
+    Reduced* block = &blockValues_[blockValues_.size() - channelCount_];
+    for (std::size_t c = 0; c < channelCount_; ++c) {
+        widen(values[c], block[c]);
+    }
 }
 
 void SeriesStore::foldOldest() {
@@ -39,18 +69,7 @@ void SeriesStore::foldOldest() {
     history_.back().lastTimeS = timeS;
     Reduced* reduced = &historyValues_[(history_.size() - 1) * channelCount_];
     for (std::size_t c = 0; c < channelCount_; ++c) {
-        const float value = values_[c][head_];
-        if (std::isnan(value)) {
-            continue;
-        }
-        Reduced& r = reduced[c];
-        if (std::isnan(r.first)) {
-            r = Reduced{value, value, value, value};
-        } else {
-            r.min = std::min(r.min, value);
-            r.max = std::max(r.max, value);
-            r.last = value;
-        }
+        widen(values_[c][head_], reduced[c]);
     }
     ++head_;
 }
@@ -65,7 +84,14 @@ void SeriesStore::compact() {
     for (auto& channel : values_) {
         channel.erase(channel.begin(), channel.begin() + head);
     }
+    base_ += head_;
     head_ = 0;
+    // Blocks wholly before the first sample kept are dropped.
+    const std::size_t dropBlocks = base_ / kBlockSamples - blockBase_;
+    blockValues_.erase(
+        blockValues_.begin(),
+        blockValues_.begin() + static_cast<std::ptrdiff_t>(dropBlocks * channelCount_));
+    blockBase_ += dropBlocks;
 }
 
 double SeriesStore::firstTimeS() const {
@@ -109,10 +135,25 @@ std::vector<ColumnExtent> SeriesStore::decimate(std::size_t channel, double t0S,
         decimator.addReduced(bucket->firstTimeS, bucket->lastTimeS, r.min, r.max, r.first, r.last);
     }
     const auto [first, last] = fullRateRange(t0S, t1S);
-    const float* values = values_[channel].data() + head_;
-    const double* timesS = timesS_.data() + head_;
-    for (std::size_t i = first; i < last; ++i) {
-        decimator.add(timesS[i], values[i]);
+    // Positions in timesS_ and values_ from here on, and their sample numbers (base_ + p).
+    std::size_t p = head_ + first;
+    const std::size_t end = head_ + last;
+    const float* values = values_[channel].data();
+    const double* timesS = timesS_.data();
+    const bool useBlocks = (last - first) >= 4 * kBlockSamples * static_cast<std::size_t>(columns);
+    if (useBlocks) {
+        for (; (base_ + p) % kBlockSamples != 0; ++p) {
+            decimator.add(timesS[p], values[p]);
+        }
+        for (; p + kBlockSamples <= end; p += kBlockSamples) {
+            const std::size_t block = (base_ + p) / kBlockSamples - blockBase_;
+            const Reduced& r = blockValues_[block * channelCount_ + channel];
+            decimator.addReduced(timesS[p], timesS[p + kBlockSamples - 1], r.min, r.max, r.first,
+                                 r.last);
+        }
+    }
+    for (; p < end; ++p) {
+        decimator.add(timesS[p], values[p]);
     }
     return decimator.take();
 }
@@ -123,13 +164,17 @@ void SeriesStore::clear() {
         channel.clear();
     }
     head_ = 0;
+    base_ = 0;
+    blockValues_.clear();
+    blockBase_ = 0;
     history_.clear();
     historyValues_.clear();
 }
 
 std::size_t SeriesStore::memoryBytes() const {
     std::size_t bytes = timesS_.capacity() * sizeof(double) + history_.capacity() * sizeof(Bucket) +
-                        historyValues_.capacity() * sizeof(Reduced);
+                        historyValues_.capacity() * sizeof(Reduced) +
+                        blockValues_.capacity() * sizeof(Reduced);
     for (const auto& channel : values_) {
         bytes += channel.capacity() * sizeof(float);
     }

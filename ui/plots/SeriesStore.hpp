@@ -8,6 +8,11 @@
 // 15 min); older samples folded into buckets of `historyBucketS` (1 s) holding each channel's
 // min, max, first and last (21 channels: 1.2 MB per hour). Spikes survive the folding (min/max);
 // the full-rate samples of the history are gone (the CSV export gives the full-rate part only).
+//
+// The full-rate tier also keeps each channel's min/max/first/last per block of 32 samples
+// (0.1 s at 330 Hz, 1/8 of the samples' memory) so that a wide window is decimated from the
+// blocks, 32 times fewer reads: a block's min and max land in the column of its first sample,
+// at most one column early when a block straddles two (only when a column holds >= 4 blocks).
 #include <cstddef>
 #include <span>
 #include <utility>
@@ -77,12 +82,18 @@ class SeriesStore {
 
     void foldOldest();
     void compact();
+    void addToBlock(std::span<const float> values);
+
+    static constexpr std::size_t kBlockSamples = 32;
 
     std::size_t channelCount_;
     Options options_;
     std::vector<double> timesS_;
     std::vector<std::vector<float>> values_;
     std::size_t head_ = 0;  // samples before head_ are folded into the history, to be compacted
+    std::size_t base_ = 0;  // samples erased by compaction: timesS_[p] is sample base_ + p
+    std::vector<Reduced> blockValues_;  // blocks x channelCount_, from block blockBase_ on
+    std::size_t blockBase_ = 0;
     std::vector<Bucket> history_;
     std::vector<Reduced> historyValues_;  // history_.size() x channelCount_
     std::size_t rejected_ = 0;
