@@ -24,3 +24,13 @@ target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE
 add_library(m3_ui_plots_store STATIC plots/SeriesStore.cpp plots/MinMaxDecimator.cpp)
 target_include_directories(m3_ui_plots_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_plots_store PRIVATE m3_warnings)
+
+# The live plots' widgets, drawn with QCustomPlot's Qt6 build (chosen by measurement, see
+# plots/LivePlot.hpp; Debian: libqcustomplot-dev, libqcustomplot2.1-qt6).
+find_package(Qt6 REQUIRED COMPONENTS PrintSupport)  # QCustomPlot's own dependency
+find_package(QCustomPlotQt6 REQUIRED)
+add_library(m3_ui_plots STATIC plots/LivePlot.cpp plots/LivePlot.hpp plots/PlotsPage.cpp
+                               plots/PlotsPage.hpp)
+set_target_properties(m3_ui_plots PROPERTIES AUTOMOC ON)
+target_link_libraries(m3_ui_plots PUBLIC m3_ui_plots_store Qt6::Widgets
+                                         QCustomPlotQt6::QCustomPlotQt6 PRIVATE m3_warnings)

@@ -1,0 +1,99 @@
+#pragma once
+// One live chart: a title, a value axis with its unit (and optionally a second one at the right),
+// named channels read from a SeriesStore, and optional limit lines (dashed, in limitColour()).
+// It draws only when told (showTimeRange): PlotsPage's timer decides when, at most 30 Hz.
+//
+// Drawn with QCustomPlot (Qt6 build, Debian libqcustomplot-dev + libqcustomplot2.1-qt6), chosen
+// by measurement (tests/bench/plot_bench.cpp: one chart of 3 channels, 800 x 300 px, into a
+// QImage offscreen, decimated to 720 columns, medians of 5, CPU time, on the shared 2-core
+// machine under load):
+//
+//   window                       Qt Charts   QCustomPlot   QCustomPlot fast   plain QPainter
+//   last 10 s (3300 samples)       5.3 ms      0.67 ms         0.60 ms           0.50 ms
+//   whole 30 min (594 000)        10.1 ms      4.3 ms          2.4 ms            4.1 ms
+//   (decimation alone: 0.07 ms and 0.63 ms of these)
+//
+// QCustomPlot is 8 times faster than Qt Charts on the live window and 4 times on the whole run
+// ("fast": its fast polylines, no antialiasing: the decimated line is dense vertical strokes,
+// antialiasing buys nothing there), about as fast as drawing by hand, and gives axes, ticks,
+// legend, wheel zoom, rubber-band zoom and PNG export for free. Qt Charts' QGraphicsScene costs
+// 5 ms a chart even for 10 s: six charts would take a 30 Hz frame's whole budget.
+#include <QColor>
+#include <QString>
+#include <QWidget>
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "ui/plots/SeriesStore.hpp"
+
+class QCustomPlot;
+class QCPGraph;
+class QCPItemStraightLine;
+class QCPRange;
+
+namespace m3::ui {
+
+class LivePlot : public QWidget {
+    Q_OBJECT
+
+  public:
+    enum class ValueAxis { Left, Right };
+
+    /// `valueLabel` names the left axis with its unit, e.g. tr("Error (mm)").
+    LivePlot(const SeriesStore& store, const QString& title, const QString& valueLabel,
+             QWidget* parent = nullptr);
+    ~LivePlot() override;
+
+    void addChannel(std::size_t storeChannel, const QString& name, const QColor& colour,
+                    ValueAxis axis = ValueAxis::Left);
+    void setRightAxisLabel(const QString& label);
+
+    /// Horizontal lines at `lower` and `upper` on the left axis (dashed, limitColour()); the
+    /// value axis always keeps them in view.
+    void setLimitLines(double lower, double upper);
+    void clearLimitLines();
+    std::optional<std::pair<double, double>> limitLines() const { return limits_; }
+    static QColor limitColour();
+
+    /// Decimates the channels over [t0S, t1S] to the plot's pixel width and draws them now.
+    void showTimeRange(double t0S, double t1S);
+    /// The time axis's range as last drawn (or as the user zoomed it).
+    std::pair<double, double> timeRange() const;
+
+    QString title() const { return title_; }
+    std::size_t channelCount() const { return channels_.size(); }
+    QColor channelColour(std::size_t index) const { return channels_.at(index).colour; }
+    /// Points drawn for a channel at the last redraw (at most 4 per pixel column).
+    int drawnPointCount(std::size_t index) const;
+    QCustomPlot* customPlot() const { return plot_; }
+
+  signals:
+    /// The user zoomed the time axis (wheel or rubber band) to [t0S, t1S].
+    void timeRangeChosen(double t0S, double t1S);
+    /// The user double-clicked the chart: back to the live window.
+    void zoomResetRequested();
+
+  private:
+    struct Channel {
+        std::size_t storeChannel;
+        QColor colour;
+        ValueAxis axis;
+        QCPGraph* graph;
+    };
+
+    void onTimeAxisChanged(const QCPRange& range);
+    void fitValueAxes();
+
+    const SeriesStore& store_;
+    QString title_;
+    QCustomPlot* plot_;
+    std::vector<Channel> channels_;
+    std::optional<std::pair<double, double>> limits_;
+    QCPItemStraightLine* lowerLimit_ = nullptr;
+    QCPItemStraightLine* upperLimit_ = nullptr;
+    bool settingRange_ = false;  // our own setRange, not the user's zoom
+};
+
+}  // namespace m3::ui
