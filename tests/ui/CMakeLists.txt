@@ -32,3 +32,11 @@ set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 
 add_executable(series_decimation_test series_decimation_test.cpp)
 target_link_libraries(series_decimation_test PRIVATE m3_ui_plots_store GTest::gtest GTest::gtest_main m3_warnings)
 gtest_discover_tests(series_decimation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+
+# The live plots page offscreen: window, pause, zoom, CSV and PNG exports, and the measured cost
+# of a whole run's appends and redraws (printed).
+add_executable(plots_page_test plots_page_test.cpp)
+target_link_libraries(plots_page_test PRIVATE m3_ui_plots GTest::gtest m3_warnings)
+target_compile_definitions(plots_page_test PRIVATE M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
+gtest_discover_tests(plots_page_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")

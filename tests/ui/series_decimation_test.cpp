@@ -197,9 +197,9 @@ TEST(SeriesStore, HistoryBeyondTheFullRateSpanKeepsMinAndMaxInBoundedMemory) {
     for (const auto& c : lastMinute) {
         EXPECT_FLOAT_EQ(c.min, 1.0F);
     }
-    // Memory: 60 s at full rate (12 B a sample here: 238 kB, at most twice that before the
-    // folded front is erased, and the vectors' growth) and 540 buckets, not 10 min (2.4 MB).
-    EXPECT_LT(store.memoryBytes(), 1'000'000U);
+    // Memory: 60 s at full rate (12 B a sample here: 238 kB, its blocks 10 kB) and 540 buckets
+    // (20 kB with the vector's growth), not 10 min (2.4 MB).
+    EXPECT_LT(store.memoryBytes(), 300'000U);
 }
 
 TEST(SeriesStore, FullRateRangeIsInclusiveOfBothEnds) {

@@ -176,6 +176,12 @@ void LivePlot::fitValueAxes() {
     }
 }
 
+int LivePlot::plotWidthPx() const {
+    // Before the first layout the plot area has no width yet: the widget's then.
+    const int width = plot_->axisRect()->width() > 1 ? plot_->axisRect()->width() : plot_->width();
+    return std::max(width, 1);
+}
+
 std::pair<double, double> LivePlot::timeRange() const {
     return {plot_->xAxis->range().lower, plot_->xAxis->range().upper};
 }

@@ -62,6 +62,9 @@ class LivePlot : public QWidget {
     /// The time axis's range as last drawn (or as the user zoomed it).
     std::pair<double, double> timeRange() const;
 
+    /// The plot area's width in pixels (one decimation column each), as last laid out.
+    int plotWidthPx() const;
+
     QString title() const { return title_; }
     std::size_t channelCount() const { return channels_.size(); }
     QColor channelColour(std::size_t index) const { return channels_.at(index).colour; }

@@ -14,6 +14,7 @@
 #include <QShortcut>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -287,7 +288,19 @@ std::pair<double, double> PlotsPage::displayedRange() const {
 }
 
 void PlotsPage::onRedrawTick() {
-    if (viewChanged_ || (newData_ && !paused_ && !zoomed_)) {
+    if (viewChanged_) {
+        redrawNow();
+        return;
+    }
+    if (!newData_ || paused_ || zoomed_) {
+        return;  // the range shown does not move with the data
+    }
+    // The window moves by one pixel column in columnS: redrawing more often shows nothing new.
+    const auto [t0S, t1S] = displayedRange();
+    const double columnS = (t1S - t0S) / chart(Chart::CabinError)->plotWidthPx();
+    const double periodMs = std::clamp(columnS * 1e3, static_cast<double>(kRedrawPeriodMs),
+                                       static_cast<double>(kSlowestRedrawPeriodMs));
+    if (!sinceRedraw_.isValid() || static_cast<double>(sinceRedraw_.elapsed()) + 1.0 >= periodMs) {
         redrawNow();
     }
 }
@@ -300,6 +313,7 @@ void PlotsPage::redrawNow() {
     newData_ = false;
     viewChanged_ = false;
     ++redrawCount_;
+    sinceRedraw_.start();
 }
 
 bool PlotsPage::exportCsv(const QString& path, QString* error) const {

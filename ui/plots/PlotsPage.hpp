@@ -4,9 +4,13 @@
 // time), a window selector (10 s … whole run), Pause/Resume, zoom on the time axis and exports.
 //
 // append() and appendMany() only store (330 Hz costs nothing on screen); a timer redraws at most
-// 30 times a second, and only when new data arrived or the view changed. Paused, the shown range
-// stands while the data still accumulate; Resume catches up. A zoom (wheel or rubber band on any
-// chart: all share the time axis) holds its range until Reset zoom (or a double-click).
+// 30 times a second, and only when new data arrived or the view changed. New data alone redraw
+// once the window has moved by about one pixel column (30 Hz for 10 s, once a second for the
+// whole run: a redraw of the whole run costs 23-33 ms of CPU, measured in plots_page_test). Paused,
+// the shown range stands while the data still accumulate; Resume catches up. A zoom (wheel or
+// rubber band on any chart: all share the time axis) holds its range until Reset zoom (or a
+// double-click).
+#include <QElapsedTimer>
 #include <QString>
 #include <QWidget>
 #include <array>
@@ -43,6 +47,8 @@ class PlotsPage : public QWidget {
     static constexpr double kWholeRun = 0.0;
     /// The redraw timer's period: at most 30 redraws a second.
     static constexpr int kRedrawPeriodMs = 33;
+    /// New data are shown within this at the latest, however wide the window.
+    static constexpr int kSlowestRedrawPeriodMs = 1000;
 
     explicit PlotsPage(QWidget* parent = nullptr);
     explicit PlotsPage(SeriesStore::Options storeOptions, QWidget* parent = nullptr);
@@ -115,6 +121,7 @@ class PlotsPage : public QWidget {
     bool newData_ = false;
     bool viewChanged_ = true;
     std::size_t redrawCount_ = 0;
+    QElapsedTimer sinceRedraw_;
 };
 
 }  // namespace m3::ui

@@ -22,10 +22,14 @@ bool SeriesStore::append(double timeS, std::span<const float> values) {
         values_[c].push_back(values[c]);
     }
     addToBlock(values);
-    while (head_ < timesS_.size() && timesS_[head_] < timeS - options_.fullRateSpanS) {
+    while (!timesS_.empty() && timesS_.front() < timeS - options_.fullRateSpanS) {
         foldOldest();
     }
-    compact();
+    // Blocks wholly before the first sample kept are dropped.
+    for (; blockBase_ < base_ / kBlockSamples; ++blockBase_) {
+        blockValues_.erase(blockValues_.begin(),
+                           blockValues_.begin() + static_cast<std::ptrdiff_t>(channelCount_));
+    }
     return true;
 }
 
@@ -52,14 +56,14 @@ void SeriesStore::addToBlock(std::span<const float> values) {
         const float nan = std::numeric_limits<float>::quiet_NaN();
         blockValues_.insert(blockValues_.end(), channelCount_, Reduced{nan, nan, nan, nan});
     }
-    Reduced* block = &blockValues_[blockValues_.size() - channelCount_];
+    const std::size_t block = blockValues_.size() - channelCount_;  // a deque: index, no pointer
     for (std::size_t c = 0; c < channelCount_; ++c) {
-        widen(values[c], block[c]);
+        widen(values[c], blockValues_[block + c]);
     }
 }
 
 void SeriesStore::foldOldest() {
-    const double timeS = timesS_[head_];
+    const double timeS = timesS_.front();
     const auto index = static_cast<long long>(std::floor(timeS / options_.historyBucketS));
     const float nan = std::numeric_limits<float>::quiet_NaN();
     if (history_.empty() || history_.back().index != index) {
@@ -69,36 +73,18 @@ void SeriesStore::foldOldest() {
     history_.back().lastTimeS = timeS;
     Reduced* reduced = &historyValues_[(history_.size() - 1) * channelCount_];
     for (std::size_t c = 0; c < channelCount_; ++c) {
-        widen(values_[c][head_], reduced[c]);
+        widen(values_[c].front(), reduced[c]);
+        values_[c].pop_front();
     }
-    ++head_;
-}
-
-void SeriesStore::compact() {
-    // Erasing the folded front only once it is as long as what stays keeps append O(1) amortised.
-    if (head_ < 4096 || head_ < fullRateSize()) {
-        return;
-    }
-    const auto head = static_cast<std::ptrdiff_t>(head_);
-    timesS_.erase(timesS_.begin(), timesS_.begin() + head);
-    for (auto& channel : values_) {
-        channel.erase(channel.begin(), channel.begin() + head);
-    }
-    base_ += head_;
-    head_ = 0;
-    // Blocks wholly before the first sample kept are dropped.
-    const std::size_t dropBlocks = base_ / kBlockSamples - blockBase_;
-    blockValues_.erase(
-        blockValues_.begin(),
-        blockValues_.begin() + static_cast<std::ptrdiff_t>(dropBlocks * channelCount_));
-    blockBase_ += dropBlocks;
+    timesS_.pop_front();
+    ++base_;
 }
 
 double SeriesStore::firstTimeS() const {
     if (!history_.empty()) {
         return history_.front().firstTimeS;
     }
-    return fullRateSize() > 0 ? timesS_[head_] : 0.0;
+    return timesS_.empty() ? 0.0 : timesS_.front();
 }
 
 double SeriesStore::lastTimeS() const {
@@ -109,11 +95,11 @@ double SeriesStore::lastTimeS() const {
 }
 
 double SeriesStore::fullRateStartS() const {
-    return fullRateSize() > 0 ? timesS_[head_] : lastTimeS();
+    return timesS_.empty() ? lastTimeS() : timesS_.front();
 }
 
 std::pair<std::size_t, std::size_t> SeriesStore::fullRateRange(double t0S, double t1S) const {
-    const auto begin = timesS_.begin() + static_cast<std::ptrdiff_t>(head_);
+    const auto begin = timesS_.begin();
     const auto first = std::lower_bound(begin, timesS_.end(), t0S);
     const auto last = std::upper_bound(first, timesS_.end(), t1S);
     return {static_cast<std::size_t>(first - begin), static_cast<std::size_t>(last - begin)};
@@ -136,10 +122,10 @@ std::vector<ColumnExtent> SeriesStore::decimate(std::size_t channel, double t0S,
     }
     const auto [first, last] = fullRateRange(t0S, t1S);
     // Positions in timesS_ and values_ from here on, and their sample numbers (base_ + p).
-    std::size_t p = head_ + first;
-    const std::size_t end = head_ + last;
-    const float* values = values_[channel].data();
-    const double* timesS = timesS_.data();
+    std::size_t p = first;
+    const std::size_t end = last;
+    const std::deque<float>& values = values_[channel];
+    const std::deque<double>& timesS = timesS_;
     const bool useBlocks = (last - first) >= 4 * kBlockSamples * static_cast<std::size_t>(columns);
     if (useBlocks) {
         for (; (base_ + p) % kBlockSamples != 0; ++p) {
@@ -163,7 +149,6 @@ void SeriesStore::clear() {
     for (auto& channel : values_) {
         channel.clear();
     }
-    head_ = 0;
     base_ = 0;
     blockValues_.clear();
     blockBase_ = 0;
@@ -172,13 +157,9 @@ void SeriesStore::clear() {
 }
 
 std::size_t SeriesStore::memoryBytes() const {
-    std::size_t bytes = timesS_.capacity() * sizeof(double) + history_.capacity() * sizeof(Bucket) +
-                        historyValues_.capacity() * sizeof(Reduced) +
-                        blockValues_.capacity() * sizeof(Reduced);
-    for (const auto& channel : values_) {
-        bytes += channel.capacity() * sizeof(float);
-    }
-    return bytes;
+    return timesS_.size() * sizeof(double) + channelCount_ * timesS_.size() * sizeof(float) +
+           blockValues_.size() * sizeof(Reduced) + history_.capacity() * sizeof(Bucket) +
+           historyValues_.capacity() * sizeof(Reduced);
 }
 
 }  // namespace m3::ui

@@ -14,6 +14,7 @@
 // blocks, 32 times fewer reads: a block's min and max land in the column of its first sample,
 // at most one column early when a block straddles two (only when a column holds >= 4 blocks).
 #include <cstddef>
+#include <deque>
 #include <span>
 #include <utility>
 #include <vector>
@@ -40,7 +41,7 @@ class SeriesStore {
     std::size_t channelCount() const { return channelCount_; }
     bool empty() const { return fullRateSize() == 0 && history_.empty(); }
     /// Full-rate samples held.
-    std::size_t fullRateSize() const { return timesS_.size() - head_; }
+    std::size_t fullRateSize() const { return timesS_.size(); }
     std::size_t historyBucketCount() const { return history_.size(); }
     std::size_t rejectedCount() const { return rejected_; }
     /// The earliest and latest times held (history included); 0 when empty.
@@ -58,13 +59,11 @@ class SeriesStore {
     /// The full-rate samples with t0S <= time <= t1S, as indices [first, second) for
     /// timeAt/valueAt.
     std::pair<std::size_t, std::size_t> fullRateRange(double t0S, double t1S) const;
-    double timeAt(std::size_t index) const { return timesS_[head_ + index]; }
-    float valueAt(std::size_t channel, std::size_t index) const {
-        return values_[channel][head_ + index];
-    }
+    double timeAt(std::size_t index) const { return timesS_[index]; }
+    float valueAt(std::size_t channel, std::size_t index) const { return values_[channel][index]; }
 
     void clear();
-    /// Bytes held by the samples (capacity, not size: what the process pays).
+    /// Bytes held by the samples (deques: about their size; the history: its capacity).
     std::size_t memoryBytes() const;
 
   private:
@@ -81,18 +80,18 @@ class SeriesStore {
     };
 
     void foldOldest();
-    void compact();
     void addToBlock(std::span<const float> values);
 
     static constexpr std::size_t kBlockSamples = 32;
 
     std::size_t channelCount_;
     Options options_;
-    std::vector<double> timesS_;
-    std::vector<std::vector<float>> values_;
-    std::size_t head_ = 0;  // samples before head_ are folded into the history, to be compacted
-    std::size_t base_ = 0;  // samples erased by compaction: timesS_[p] is sample base_ + p
-    std::vector<Reduced> blockValues_;  // blocks x channelCount_, from block blockBase_ on
+    // Deques: folding the oldest sample frees its memory as it goes (a vector erased at the
+    // front keeps its capacity: 4 times the memory measured).
+    std::deque<double> timesS_;
+    std::vector<std::deque<float>> values_;
+    std::size_t base_ = 0;  // samples folded into the history: timesS_[p] is sample base_ + p
+    std::deque<Reduced> blockValues_;  // blocks x channelCount_, from block blockBase_ on
     std::size_t blockBase_ = 0;
     std::vector<Bucket> history_;
     std::vector<Reduced> historyValues_;  // history_.size() x channelCount_
