@@ -140,6 +140,47 @@ TEST_F(PlotsPageTest, AZoomHoldsUntilReset) {
     expectRange(page, lastS - 30.0, lastS);
 }
 
+TEST_F(PlotsPageTest, WheelAndRubberBandZoomTheTimeAxisOfEveryChart) {
+    page.appendMany(frames(0, 330 * 60));
+    page.setWindowSeconds(60.0);
+    page.redrawNow();
+    QCustomPlot* plot = page.chart(PlotsPage::Chart::Tensions)->customPlot();
+    const QPointF centre = plot->axisRect()->rect().center();
+    QWheelEvent wheel(centre, plot->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(plot, &wheel);
+    ASSERT_TRUE(page.isZoomed());
+    const auto [wheel0S, wheel1S] = page.displayedRange();
+    EXPECT_LT(wheel1S - wheel0S, 59.0);  // zoomed in
+    EXPECT_GT(wheel0S, 0.0);
+    processEventsFor(80);
+    expectRange(page, wheel0S, wheel1S);  // every chart follows
+
+    // A rectangle dragged over the middle fifth of the plot area zooms the time axis to it.
+    page.resetZoom();
+    page.redrawNow();
+    const QRect area = plot->axisRect()->rect();
+    const QPointF from(area.left() + 0.4 * area.width(), area.top() + 10);
+    const QPointF to(area.left() + 0.6 * area.width(), area.bottom() - 10);
+    const double expected0S = plot->xAxis->pixelToCoord(from.x());
+    const double expected1S = plot->xAxis->pixelToCoord(to.x());
+    QMouseEvent press(QEvent::MouseButtonPress, from, plot->mapToGlobal(from), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, to, plot->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, to, plot->mapToGlobal(to), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(plot, &press);
+    QCoreApplication::sendEvent(plot, &move);
+    QCoreApplication::sendEvent(plot, &release);
+    ASSERT_TRUE(page.isZoomed());
+    processEventsFor(80);
+    const auto [band0S, band1S] = page.displayedRange();
+    EXPECT_NEAR(band0S, expected0S, 0.2);
+    EXPECT_NEAR(band1S, expected1S, 0.2);
+    expectRange(page, band0S, band1S);
+}
+
 std::vector<std::string> splitFields(const std::string& line) {
     std::vector<std::string> fields;
     std::size_t start = 0;

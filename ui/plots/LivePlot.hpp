@@ -3,21 +3,22 @@
 // named channels read from a SeriesStore, and optional limit lines (dashed, in limitColour()).
 // It draws only when told (showTimeRange): PlotsPage's timer decides when, at most 30 Hz.
 //
-// Drawn with QCustomPlot (Qt6 build, Debian libqcustomplot-dev + libqcustomplot2.1-qt6), chosen
-// by measurement (tests/bench/plot_bench.cpp: one chart of 3 channels, 800 x 300 px, into a
-// QImage offscreen, decimated to 720 columns, medians of 5, CPU time, on the shared 2-core
-// machine under load):
+// Drawn with QCustomPlot (Qt6 build; Debian libqcustomplot-dev, libqcustomplot2.1-qt6), chosen
+// by measurement: tests/bench/plot_bench.cpp, one chart of 3 channels, 800 x 300 px, into a
+// QImage offscreen, decimated to 720 columns afresh every redraw; medians of 5, CPU time, two
+// runs on the shared 2-core machine under a load of 6 and of 10 (wall times 1.5-3 times more):
 //
-//   window                       Qt Charts   QCustomPlot   QCustomPlot fast   plain QPainter
-//   last 10 s (3300 samples)       5.3 ms      0.67 ms         0.60 ms           0.50 ms
-//   whole 30 min (594 000)        10.1 ms      4.3 ms          2.4 ms            4.1 ms
-//   (decimation alone: 0.07 ms and 0.63 ms of these)
+//   window                     Qt Charts    QCustomPlot   QCustomPlot fast   plain QPainter
+//   last 10 s (3300 samples)   5.3-4.8 ms   0.67-0.73 ms    0.60-0.67 ms       0.50 ms
+//   whole 30 min (594 000)     10.1-12.7    4.3-8.1         2.4-4.9            4.1-6.6
+//   (the decimation's share: 0.07-0.08 ms and 0.6-1.9 ms)
 //
-// QCustomPlot is 8 times faster than Qt Charts on the live window and 4 times on the whole run
-// ("fast": its fast polylines, no antialiasing: the decimated line is dense vertical strokes,
-// antialiasing buys nothing there), about as fast as drawing by hand, and gives axes, ticks,
-// legend, wheel zoom, rubber-band zoom and PNG export for free. Qt Charts' QGraphicsScene costs
-// 5 ms a chart even for 10 s: six charts would take a 30 Hz frame's whole budget.
+// QCustomPlot ("fast": its fast polylines, no antialiasing; the decimated line is dense vertical
+// strokes, antialiasing buys nothing there) is 7-9 times faster than Qt Charts on the live window
+// and 2.6-4 times on the whole run, as fast as drawing by hand, and gives axes, ticks, legend,
+// wheel and rubber-band zoom for free. Qt Charts' QGraphicsScene costs 5 ms a chart even for
+// 10 s: six charts would take most of a 30 Hz frame. The whole page (6 charts, 21 channels,
+// 1400 x 900): 9.4 ms of CPU a redraw for 10 s, 23-33 ms for the whole run (plots_page_test).
 #include <QColor>
 #include <QString>
 #include <QWidget>

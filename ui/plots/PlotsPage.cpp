@@ -201,7 +201,9 @@ void PlotsPage::appendMany(std::span<const PlotFrame> frames) {
 
 void PlotsPage::clear() {
     store_.clear();
-    viewChanged_ = true;
+    newData_ = false;
+    resetZoom();  // a zoom or a frozen range of the last run means nothing in the next
+    frozenRange_ = liveRange();
 }
 
 void PlotsPage::setTensionLimits(double minN, double maxN) {
