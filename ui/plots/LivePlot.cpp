@@ -57,8 +57,8 @@ LivePlot::LivePlot(const SeriesStore& store, const QString& title, const QString
     layout->addWidget(plot_);
     setAccessibleName(title);
     plot_->setAccessibleName(title);
-    plot_->setToolTip(tr("%1: mouse wheel zooms the time axis, drag a rectangle to zoom into it, "
-                         "double-click (or Ctrl+0) returns to the live window")
+    plot_->setToolTip(tr("%1: the mouse wheel zooms the time axis, a rectangle dragged with the "
+                         "left button zooms to it, a double-click returns to the live window")
                           .arg(title));
     setMinimumHeight(160);
 

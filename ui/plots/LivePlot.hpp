@@ -18,7 +18,8 @@
 // and 2.6-4 times on the whole run, as fast as drawing by hand, and gives axes, ticks, legend,
 // wheel and rubber-band zoom for free. Qt Charts' QGraphicsScene costs 5 ms a chart even for
 // 10 s: six charts would take most of a 30 Hz frame. The whole page (6 charts, 21 channels,
-// 1400 x 900): 9.4 ms of CPU a redraw for 10 s, 23-33 ms for the whole run (plots_page_test).
+// 1400 x 900, plots_page_test, same machine): 9-13 ms of CPU a redraw for 10 s, 19-37 ms for the
+// whole run (23-54 ms at 30 min); half of it Qt's raster engine drawing the lines.
 #include <QColor>
 #include <QString>
 #include <QWidget>

@@ -9,7 +9,10 @@ namespace m3::ui {
 SeriesStore::SeriesStore(std::size_t channelCount) : SeriesStore(channelCount, Options{}) {}
 
 SeriesStore::SeriesStore(std::size_t channelCount, Options options)
-    : channelCount_(channelCount), options_(options), values_(channelCount) {}
+    : channelCount_(channelCount),
+      options_(options),
+      values_(channelCount),
+      blocks_(channelCount) {}
 
 bool SeriesStore::append(double timeS, std::span<const float> values) {
     if (!std::isfinite(timeS) || values.size() != channelCount_ ||
@@ -27,8 +30,9 @@ bool SeriesStore::append(double timeS, std::span<const float> values) {
     }
     // Blocks wholly before the first sample kept are dropped.
     for (; blockBase_ < base_ / kBlockSamples; ++blockBase_) {
-        blockValues_.erase(blockValues_.begin(),
-                           blockValues_.begin() + static_cast<std::ptrdiff_t>(channelCount_));
+        for (auto& blocks : blocks_) {
+            blocks.pop_front();
+        }
     }
     return true;
 }
@@ -52,13 +56,12 @@ void widen(float value, auto& reduced) {
 
 void SeriesStore::addToBlock(std::span<const float> values) {
     const std::size_t sample = base_ + timesS_.size() - 1;
-    if (sample % kBlockSamples == 0) {
-        const float nan = std::numeric_limits<float>::quiet_NaN();
-        blockValues_.insert(blockValues_.end(), channelCount_, Reduced{nan, nan, nan, nan});
-    }
-    const std::size_t block = blockValues_.size() - channelCount_;  // a deque: index, no pointer
+    const float nan = std::numeric_limits<float>::quiet_NaN();
     for (std::size_t c = 0; c < channelCount_; ++c) {
-        widen(values[c], blockValues_[block + c]);
+        if (sample % kBlockSamples == 0) {
+            blocks_[c].push_back(Reduced{nan, nan, nan, nan});
+        }
+        widen(values[c], blocks_[c].back());
     }
 }
 
@@ -121,25 +124,27 @@ std::vector<ColumnExtent> SeriesStore::decimate(std::size_t channel, double t0S,
         decimator.addReduced(bucket->firstTimeS, bucket->lastTimeS, r.min, r.max, r.first, r.last);
     }
     const auto [first, last] = fullRateRange(t0S, t1S);
-    // Positions in timesS_ and values_ from here on, and their sample numbers (base_ + p).
-    std::size_t p = first;
-    const std::size_t end = last;
-    const std::deque<float>& values = values_[channel];
-    const std::deque<double>& timesS = timesS_;
+    // Deque iterators step cheaply; indexing a deque costs a division at every read.
+    std::size_t p = first;  // sample number base_ + p
+    auto timeS = timesS_.begin() + static_cast<std::ptrdiff_t>(p);
+    auto value = values_[channel].begin() + static_cast<std::ptrdiff_t>(p);
     const bool useBlocks = (last - first) >= 4 * kBlockSamples * static_cast<std::size_t>(columns);
     if (useBlocks) {
-        for (; (base_ + p) % kBlockSamples != 0; ++p) {
-            decimator.add(timesS[p], values[p]);
+        for (; (base_ + p) % kBlockSamples != 0; ++p, ++timeS, ++value) {
+            decimator.add(*timeS, *value);
         }
-        for (; p + kBlockSamples <= end; p += kBlockSamples) {
-            const std::size_t block = (base_ + p) / kBlockSamples - blockBase_;
-            const Reduced& r = blockValues_[block * channelCount_ + channel];
-            decimator.addReduced(timesS[p], timesS[p + kBlockSamples - 1], r.min, r.max, r.first,
-                                 r.last);
+        auto block = blocks_[channel].begin() +
+                     static_cast<std::ptrdiff_t>((base_ + p) / kBlockSamples - blockBase_);
+        constexpr auto kStep = static_cast<std::ptrdiff_t>(kBlockSamples);
+        for (; p + kBlockSamples <= last; p += kBlockSamples, ++block) {
+            decimator.addReduced(*timeS, *(timeS + (kStep - 1)), block->min, block->max,
+                                 block->first, block->last);
+            timeS += kStep;
+            value += kStep;
         }
     }
-    for (; p < end; ++p) {
-        decimator.add(timesS[p], values[p]);
+    for (; p < last; ++p, ++timeS, ++value) {
+        decimator.add(*timeS, *value);
     }
     return decimator.take();
 }
@@ -150,7 +155,9 @@ void SeriesStore::clear() {
         channel.clear();
     }
     base_ = 0;
-    blockValues_.clear();
+    for (auto& blocks : blocks_) {
+        blocks.clear();
+    }
     blockBase_ = 0;
     history_.clear();
     historyValues_.clear();
@@ -158,8 +165,8 @@ void SeriesStore::clear() {
 
 std::size_t SeriesStore::memoryBytes() const {
     return timesS_.size() * sizeof(double) + channelCount_ * timesS_.size() * sizeof(float) +
-           blockValues_.size() * sizeof(Reduced) + history_.capacity() * sizeof(Bucket) +
-           historyValues_.capacity() * sizeof(Reduced);
+           channelCount_ * (blocks_.empty() ? 0 : blocks_[0].size()) * sizeof(Reduced) +
+           history_.capacity() * sizeof(Bucket) + historyValues_.capacity() * sizeof(Reduced);
 }
 
 }  // namespace m3::ui

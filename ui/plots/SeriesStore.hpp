@@ -91,7 +91,7 @@ class SeriesStore {
     std::deque<double> timesS_;
     std::vector<std::deque<float>> values_;
     std::size_t base_ = 0;  // samples folded into the history: timesS_[p] is sample base_ + p
-    std::deque<Reduced> blockValues_;  // blocks x channelCount_, from block blockBase_ on
+    std::vector<std::deque<Reduced>> blocks_;  // per channel, from block blockBase_ on
     std::size_t blockBase_ = 0;
     std::vector<Bucket> history_;
     std::vector<Reduced> historyValues_;  // history_.size() x channelCount_
