@@ -27,6 +27,6 @@ target_link_libraries(m3ctl PRIVATE m3ctl_commands m3_warnings)
 # The machine service: owns the simulated world and the controller, runs the control loop in
 # real time on its own thread with the observation runner; commands in, snapshots out. No Qt.
 find_package(Threads REQUIRED)
-add_library(m3_service STATIC service/MachineService.cpp)
-target_include_directories(m3_service PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(m3_service PUBLIC m3_session Threads::Threads PRIVATE m3_warnings)
+add_library(m3_machine_service STATIC service/MachineService.cpp)
+target_include_directories(m3_machine_service PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_machine_service PUBLIC m3_session Threads::Threads PRIVATE m3_warnings)

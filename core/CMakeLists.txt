@@ -39,9 +39,10 @@ m3_core_feature(sky DEPS m3_workspace PkgConfig::ERFA)
 target_compile_definitions(m3_sky PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 m3_core_feature(observations DEPS m3_sky m3_runtime m3_records SQLite::SQLite3
                                   nlohmann_json::nlohmann_json)
+m3_core_feature(service DEPS m3_observations)
 
 add_library(core INTERFACE)
 target_link_libraries(core INTERFACE m3_geometry m3_config m3_catenary m3_statics m3_planner
                                      m3_stewart m3_feed m3_preadjust m3_workspace m3_devices
                                      m3_trajectory m3_runtime m3_records m3_sky
-                                     m3_observations)
+                                     m3_observations m3_service)

@@ -77,29 +77,6 @@ struct MachineService::Histogram {
     double max = 0.0;
 };
 
-const char* toString(QueueAction action) {
-    switch (action) {
-        case QueueAction::Run:
-            return "run";
-        case QueueAction::Stop:
-            return "stop";
-        case QueueAction::Hold:
-            return "hold";
-        case QueueAction::Resume:
-            return "resume";
-        case QueueAction::Abort:
-            return "abort";
-        case QueueAction::Add:
-            return "add";
-        case QueueAction::Remove:
-            return "remove";
-        case QueueAction::MoveUp:
-            return "move up";
-        case QueueAction::MoveDown:
-            return "move down";
-    }
-    return "?";
-}
 
 MachineService::MachineService(const Config& config, const sim::SimSettings& settings,
                                const MachineServiceOptions& options)

@@ -61,6 +61,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -70,6 +71,7 @@
 
 #include "app/service/TripleBuffer.hpp"
 #include "app/session/SimSession.hpp"
+#include "core/service/MachineLink.hpp"
 #include "core/devices/FixedText.hpp"
 #include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
@@ -96,139 +98,18 @@ struct MachineServiceOptions {
     int realTimePriority = 20;
 };
 
-/// What the queue is asked to do.
-enum class QueueAction : std::uint8_t {
-    Run,   ///< take the queued observations one after another
-    Stop,  ///< take no further observation (the active one goes on)
-    Hold,  ///< the running observation
-    Resume,
-    Abort,
-    Add,       ///< Command::observation at the end of the queue
-    Remove,    ///< Command::id
-    MoveUp,    ///< Command::id
-    MoveDown,  ///< Command::id
-};
-const char* toString(QueueAction action);
+// The client-facing types live in the core (core/service/MachineLink.hpp).
+using service::Command;
+using service::CommandReply;
+using service::MachineLink;
+using service::QueueAction;
+using service::SeriesSample;
+using service::ServiceLoopTiming;
+using service::ServiceSnapshot;
+using service::ServiceText;
+using service::kSnapshotAlarms;
 
-struct Command {
-    enum class Kind : std::uint8_t { Operator, Queue };
-    Kind kind = Kind::Operator;
-    OperatorCommand op = OperatorCommand::EStop;
-    QueueAction queue = QueueAction::Run;
-    std::int64_t id = 0;           ///< the entry (remove, move)
-    obs::Observation observation;  ///< add
-    std::string reason;            ///< abort ("aborted by the operator" when empty)
-
-    static Command operatorCommand(OperatorCommand c) {
-        Command out;
-        out.op = c;
-        return out;
-    }
-    static Command queueAction(QueueAction a, std::int64_t entry = 0) {
-        Command out;
-        out.kind = Kind::Queue;
-        out.queue = a;
-        out.id = entry;
-        return out;
-    }
-    static Command add(const obs::Observation& o) {
-        Command out = queueAction(QueueAction::Add);
-        out.observation = o;
-        return out;
-    }
-};
-
-/// Accepted, or refused with the core's reason (the Supervisor's, the runner's, the queue's).
-struct CommandReply {
-    bool accepted = false;
-    std::string reason;   ///< empty when accepted
-    std::int64_t id = 0;  ///< add: the new entry's id
-    SupervisorState stateAfter = SupervisorState::EStop;
-    double utcUnixS = 0.0;  ///< when it was executed (simulated UTC)
-};
-
-using ServiceText = devices::FixedText<160>;
-
-/// The control loop's timing since start() or the last resetTiming() (wall clock).
-struct ServiceLoopTiming {
-    std::int64_t cycles = 0;
-    double periodMsMean = 0.0;
-    double jitterMsP99 = 0.0;  ///< |period - nominal| at the 99th percentile
-    double jitterMsMax = 0.0;
-    std::int64_t overruns = 0;  ///< cycles that started more than 1.5 periods after the last
-    double cycleUsP99 = 0.0;    ///< the cycle's own computation (world and controller)
-    double cycleUsMax = 0.0;
-    /// The work between two cycles (series sample, command, runner tick, snapshot).
-    double betweenUsP99 = 0.0;
-    double betweenUsMax = 0.0;
-    double snapshotUsMax = 0.0;  ///< filling and publishing one snapshot
-    std::int64_t runnerTicks = 0;
-    double runnerTickMsP99 = 0.0;
-    double runnerTickMsMax = 0.0;
-    /// The longest preparation of a pick on the queue thread (off the loop), since start().
-    double pickPlanMsMax = 0.0;
-};
-
-/// One sample of the plotted series per control cycle.
-struct SeriesSample {
-    double simTimeS = 0.0;
-    SupervisorState state = SupervisorState::EStop;
-    std::array<float, 3> cabinErrorMm{};  ///< plant's true cabin minus the planned cabin
-    std::array<float, 3> feedErrorMm{};   ///< plant's true feed minus the desired feed
-    float orientationErrorArcmin = 0.0f;  ///< true feed axis against the desired axis
-    float thetaDeg = 0.0f;                ///< the newest plan's theta
-    float plannerMs = 0.0f;               ///< the newest plan's planning time
-};
-
-inline constexpr int kSnapshotAlarms = 8;
-
-struct ServiceSnapshot {
-    std::uint64_t sequence = 0;  ///< counts the snapshots published
-    bool running = false;
-    bool failed = false;  ///< the control thread stopped on an exception
-    ServiceText failure;  ///< its text
-    double simTimeS = 0.0;
-    double utcUnixS = 0.0;
-    double localSiderealDeg = 0.0;  ///< apparent (eraGst06a, UT1 = UTC + dut1) + longitude
-    double controlPeriodS = 0.0;
-    bool realTimePriority = false;  ///< the cycles run under SCHED_FIFO
-
-    SupervisorState state = SupervisorState::EStop;
-    ServiceText stopReason;   ///< the supervisor's (EStop, Fault, Holding)
-    ServiceText lastRefusal;  ///< the controller's newest refusal
-    bool homingInProgress = false;
-    bool platformAtHome = false;  ///< legs commanded to the home pose
-
-    bool haveCabin = false;
-    Vec6 cabinEstimatePose = Vec6::Zero();  ///< the controller's estimate (x y z psi phi theta)
-    FeedTarget desiredFeed;
-    Vec6 legTargetsM = Vec6::Zero();
-    /// The newest plan's unstretched cable lengths (the controller's belief; zero before one).
-    std::array<double, kCableCount> plannedCableLengthsM{};
-
-    // SIMULATION ONLY -- the plant's truth, which the controller never sees.
-    Vec3 plantTrueFeedM = Vec3::Zero();
-    Vec6 plantTrueCabinPose = Vec6::Zero();
-    std::array<double, kCableCount> plantCableLengthsM{};  ///< unstretched, true
-
-    // The observation runner.
-    bool queueRunning = false;
-    obs::RunnerPhase runnerPhase = obs::RunnerPhase::Idle;
-    std::int64_t activeId = 0;
-    obs::State activeState = obs::State::Queued;
-    ServiceText runnerEvent;  ///< its last event text
-    ServiceText haltReason;
-
-    // Alarms raised since the previous snapshot (the first kSnapshotAlarms of them).
-    int newAlarmCount = 0;
-    std::array<ServiceText, kSnapshotAlarms> newAlarms{};
-    std::int64_t alarmsTotal = 0;
-
-    ServiceLoopTiming timing;
-    std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
-};
-
-class MachineService {
+class MachineService final : public MachineLink {
   public:
     /// Builds the world (powered up, e-stopped, devices activated) and opens the queue; no
     /// thread runs until start(). Throws what SimSession and ObservationQueue throw.
@@ -251,13 +132,18 @@ class MachineService {
     /// at once refused when the service is not running (not started, stopped, or its control
     /// thread failed: the failure is the reason). An e-stop sets the flag eStop() sets before
     /// anything else, so it acts whatever the mailbox holds.
-    std::future<CommandReply> submit(Command command);
+    std::future<CommandReply> submit(Command command) override;
     /// E-stop from any thread, at any time (also from a signal handler): a lock-free flag
     /// the control thread acts on before its next cycle.
-    void eStop() noexcept { eStopRequested_.store(true, std::memory_order_release); }
+    void eStop() noexcept override { eStopRequested_.store(true, std::memory_order_release); }
 
     /// The newest snapshot (false before the first); any thread.
-    bool latest(ServiceSnapshot& out) { return snapshots_.read(out); }
+    bool latest(ServiceSnapshot& out) override { return snapshots_.read(out); }
+    std::size_t drainSeriesInto(const std::function<void(const SeriesSample&)>& sink) override {
+        return drainSeries(sink);
+    }
+    /// The service runs the simulated world (a hardware build would say false).
+    bool simulated() const override { return true; }
     static constexpr std::size_t kSeriesCapacity = 8192;  ///< about 25 s at 330 Hz
     /// One reader only: moves every sample received so far to `sink(const SeriesSample&)`.
     /// A ring left full (nobody reading) drops the newest samples and counts them
