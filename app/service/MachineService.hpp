@@ -144,6 +144,7 @@ class MachineService final : public MachineLink {
     }
     /// The service runs the simulated world (a hardware build would say false).
     bool simulated() const override { return true; }
+    std::vector<obs::QueueEntry> queueEntries() override { return queue_->list(); }
     static constexpr std::size_t kSeriesCapacity = 8192;  ///< about 25 s at 330 Hz
     /// One reader only: moves every sample received so far to `sink(const SeriesSample&)`.
     /// A ring left full (nobody reading) drops the newest samples and counts them
@@ -172,8 +173,8 @@ class MachineService final : public MachineLink {
     double utcNow() const { return utcNow_.load(std::memory_order_acquire); }
     /// The world's simulated time now (the series' and the snapshot's clock).
     double simTimeS() const { return simNow_.load(std::memory_order_acquire); }
-    const Config& config() const { return config_; }
-    const sky::SkyModel& sky() const { return *sky_; }
+    const Config& config() const override { return config_; }
+    const sky::SkyModel& sky() const override { return *sky_; }
     obs::ObservationQueue& queue() { return *queue_; }
 
   private:

@@ -10,10 +10,13 @@
 #include <functional>
 #include <future>
 #include <string>
+#include <vector>
 
 #include "core/devices/FixedText.hpp"
 #include "core/observations/Observation.hpp"
+#include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
+#include "core/sky/Sky.hpp"
 #include "core/runtime/Supervisor.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 
@@ -166,6 +169,13 @@ class MachineLink {
     virtual std::size_t drainSeriesInto(const std::function<void(const SeriesSample&)>& sink) = 0;
     /// True when any device is simulated (the console's SIMULATION banner).
     virtual bool simulated() const = 0;
+    /// The queue's entries in order (an SQLite read of the queue's file: milliseconds, so not
+    /// from a GUI thread's every frame).
+    virtual std::vector<obs::QueueEntry> queueEntries() = 0;
+    /// The configuration the machine runs on (immutable while the service lives).
+    virtual const Config& config() const = 0;
+    /// The site's sky (ERFA; thread-safe: it holds no mutable state).
+    virtual const sky::SkyModel& sky() const = 0;
 };
 
 }  // namespace m3::service
