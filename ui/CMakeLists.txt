@@ -19,3 +19,9 @@ target_link_libraries(m3_ui_scene PUBLIC m3_ui_scene_model core Qt6::Widgets Qt6
 add_executable(m3-scene-demo scene/SceneDemo.cpp)
 target_link_libraries(m3-scene-demo PRIVATE m3_ui_scene core m3_warnings)
 target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The console's link to the machine service (snapshots and series in, commands out).
+add_library(m3_ui_client STATIC console/MachineClient.cpp console/MachineClient.hpp)
+set_target_properties(m3_ui_client PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
