@@ -25,3 +25,13 @@ add_library(m3_ui_client STATIC console/MachineClient.cpp console/MachineClient.
 set_target_properties(m3_ui_client PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
+
+# The console's window and its always-visible parts (STOP, the machine's chain, the clock, the
+# SIMULATION banner) and the operator's page with the 3D view.
+add_library(m3_ui_console STATIC
+  console/HoldToConfirmButton.cpp console/StopButton.cpp console/StateStrip.cpp
+  console/SimulationBanner.cpp console/SkyClock.cpp console/SceneFeeder.cpp
+  console/OperatePage.cpp console/Theme.cpp console/MainWindow.cpp)
+set_target_properties(m3_ui_console PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_console PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_console PUBLIC m3_ui_client m3_ui_scene core Qt6::Widgets PRIVATE m3_warnings)

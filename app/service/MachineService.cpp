@@ -570,4 +570,14 @@ void MachineService::publishSnapshot() {
     snapshots_.publish();
 }
 
+std::optional<service::PlantDrawing> MachineService::simulatedPlantDrawing() const {
+    // The plant's parameters are fixed at construction: read without the control thread.
+    const sim::PlantParameters& p = session_->plant().parameters();
+    service::PlantDrawing d;
+    d.towerTopsM = p.towerTopsM;
+    d.anchorsM = p.anchorsM;
+    d.cables = p.cables;
+    return d;
+}
+
 }  // namespace m3::app

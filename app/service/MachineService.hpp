@@ -145,6 +145,7 @@ class MachineService final : public MachineLink {
     /// The service runs the simulated world (a hardware build would say false).
     bool simulated() const override { return true; }
     std::vector<obs::QueueEntry> queueEntries() override { return queue_->list(); }
+    std::optional<service::PlantDrawing> simulatedPlantDrawing() const override;
     static constexpr std::size_t kSeriesCapacity = 8192;  ///< about 25 s at 330 Hz
     /// One reader only: moves every sample received so far to `sink(const SeriesSample&)`.
     /// A ring left full (nobody reading) drops the newest samples and counts them

@@ -8,10 +8,12 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <future>
 #include <string>
 #include <vector>
 
+#include "core/catenary/ElasticCatenary.hpp"
 #include "core/devices/FixedText.hpp"
 #include "core/observations/Observation.hpp"
 #include "core/observations/ObservationQueue.hpp"
@@ -154,6 +156,15 @@ struct ServiceSnapshot {
     std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
 };
 
+/// SIMULATION ONLY: the plant's own cable geometry (its tower tops, anchors and per-cable
+/// weight and stiffness, which differ from the controller's model), so that a console can draw
+/// the plant's true cables apart from the controller's belief. Never used for control.
+struct PlantDrawing {
+    std::array<Vec3, kCableCount> towerTopsM{};
+    std::array<Vec3, kCableCount> anchorsM{};
+    std::array<CatenaryCable, kCableCount> cables{};
+};
+
 /// The service as its clients see it. Every member may be called from any thread, except
 /// drainSeries (one reader).
 class MachineLink {
@@ -176,6 +187,8 @@ class MachineLink {
     virtual const Config& config() const = 0;
     /// The site's sky (ERFA; thread-safe: it holds no mutable state).
     virtual const sky::SkyModel& sky() const = 0;
+    /// SIMULATION ONLY (nullopt on the machine): what the console needs to draw the truth.
+    virtual std::optional<PlantDrawing> simulatedPlantDrawing() const { return std::nullopt; }
 };
 
 }  // namespace m3::service

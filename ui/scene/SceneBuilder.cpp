@@ -50,7 +50,8 @@ SceneCable chord(const Vec3& anchor, const Vec3& top, const CableRobotModel& mod
 
 std::array<SceneCable, kCableCount> buildCables(
     const CableRobotModel& model, const Vec6& cabinPose,
-    const std::optional<std::array<double, kCableCount>>& lengthsM) {
+    const std::optional<std::array<double, kCableCount>>& lengthsM,
+    const std::array<CatenaryCable, kCableCount>* perCable) {
     std::array<SceneCable, kCableCount> cables{};
     const Mat3 rotation = rotationXYZ(cabinPose[3], cabinPose[4], cabinPose[5]);
     const Vec3 position = cabinPose.head<3>();
@@ -63,13 +64,14 @@ std::array<SceneCable, kCableCount> buildCables(
                 continue;
             }
             const double l0 = (*lengthsM)[i];
-            const CatenarySolution sol = solveCatenaryForward(model.cable, g.spanM, g.riseM, l0);
+            const CatenaryCable& cable = perCable ? (*perCable)[i] : model.cable;
+            const CatenarySolution sol = solveCatenaryForward(cable, g.spanM, g.riseM, l0);
             if (sol.status != CatenaryStatus::Ok) {
                 cables[i] = chord(g.anchorGlobalM, top, model);
                 continue;
             }
             SceneCable& c = cables[i];
-            c.points = sampleCatenary(model.cable, g.anchorGlobalM, top, sol.horizontalN,
+            c.points = sampleCatenary(cable, g.anchorGlobalM, top, sol.horizontalN,
                                       sol.verticalTopN, l0);
             c.tensionN = sol.tensionBottomN();
             c.towerTensionN = sol.tensionTopN();
@@ -128,7 +130,8 @@ SceneState SceneBuilder::build(const SceneInput& input, const TruthInput* truth)
     state.cabin = poseToTransform(input.cabinPose);
     state.cables = buildCables(model_, input.cabinPose, input.cableLengthsM);
     if (truth)
-        state.truthCables = buildCables(truth->model, truth->cabinPose, truth->cableLengthsM);
+        state.truthCables = buildCables(truth->model, truth->cabinPose, truth->cableLengthsM,
+                                        truth->cables ? &*truth->cables : nullptr);
 
     // The Stewart platform: base frame fixed in the cabin, platform pose by FK (or home).
     Vec6 platformPose = stewart_.homePose;

@@ -34,6 +34,8 @@ struct SceneInput {
 /// its cabin pose and cable lengths.
 struct TruthInput {
     CableRobotModel model;
+    /// Each cable's own weight and stiffness (a plant's cables differ); model.cable otherwise.
+    std::optional<std::array<CatenaryCable, kCableCount>> cables;
     Vec6 cabinPose = Vec6::Zero();
     std::array<double, kCableCount> cableLengthsM{};
 };
@@ -50,7 +52,8 @@ Polyline sampleCatenary(const CatenaryCable& cable, const Vec3& anchorM, const V
 /// (forward catenary of each) or, without them, from the exact cabin statics at the pose.
 std::array<SceneCable, kCableCount> buildCables(
     const CableRobotModel& model, const Vec6& cabinPose,
-    const std::optional<std::array<double, kCableCount>>& lengthsM);
+    const std::optional<std::array<double, kCableCount>>& lengthsM,
+    const std::array<CatenaryCable, kCableCount>* perCable = nullptr);
 
 class SceneBuilder {
   public:

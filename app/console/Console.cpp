@@ -1,0 +1,48 @@
+#include "app/console/Console.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/config/ConfigLoader.hpp"
+#include "drivers/sim/SimSettingsLoader.hpp"
+
+namespace m3::app {
+
+std::string defaultConsoleConfigPath() {
+    const std::filesystem::path local = "resources/config/fast50m.yaml";
+    if (std::filesystem::exists(local)) return local.string();
+    return std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml";
+}
+
+namespace {
+double wallUtcNow() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+}  // namespace
+
+Console::Console(const ConsoleOptions& options) {
+    const std::string path =
+        options.configPath.empty() ? defaultConsoleConfigPath() : options.configPath;
+    config_ = loadConfig(path);
+    std::filesystem::create_directories(options.dataDir);
+    MachineServiceOptions service;
+    service.session.seed = options.seed;
+    service.utcStartUnixS = options.utcUnixS.value_or(wallUtcNow());
+    service.queuePath = (std::filesystem::path(options.dataDir) / "queue.sqlite").string();
+    service.realTimePriority = options.realTimePriority;
+    service_ = std::make_unique<MachineService>(config_, sim::loadSimSettings(path), service);
+    service_->start();
+    client_ = std::make_unique<ui::MachineClient>(*service_);
+    window_ = std::make_unique<ui::MainWindow>(*client_);
+}
+
+Console::~Console() {
+    // The window and the client first (they hold references to the service), then the
+    // machine: stop() e-stops it and joins its threads.
+    window_.reset();
+    client_.reset();
+    service_->stop();
+}
+
+}  // namespace m3::app
