@@ -27,3 +27,12 @@ target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PRO
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The console on the simulated machine, clicked through offscreen (the 3D view falls back: no
+# OpenGL there). Real time: each test brings a machine up as an operator would.
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+add_executable(console_state_test console_state_test.cpp)
+target_link_libraries(console_state_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(console_state_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(console_state_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,5 +1,6 @@
 #include "ui/console/MainWindow.hpp"
 
+#include <QApplication>
 #include <QCloseEvent>
 #include <QHBoxLayout>
 #include <QPainter>
@@ -52,6 +53,8 @@ MainWindow::MainWindow(MachineClient& client, QWidget* parent)
                 onReply(what, reply);
             });
     banner_->setSimulated(client_.link().simulated(), tr("simulated devices"));
+    // F1 e-stops whatever has focus, dialogs included: the filter sits on the application.
+    QApplication::instance()->installEventFilter(new EStopKey(client_, this));
     restoreLayout();
 }
 
