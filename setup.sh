@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine: installs what is missing (apt), builds with
 # CMake + Ninja (+ ccache), then either starts the main program or runs every test headless.
-#   ./setup.sh run [ARGS...]   build, then start the main program on the simulators (default)
+#   ./setup.sh run [ARGS...]   build, then start the operator console on the simulators
+#                              (default; without a display: says so and runs the paper's arc
+#                              headless)
 #   ./setup.sh test            build, then run the whole test suite headless (ctest), the
 #                              concurrency tests under ThreadSanitizer and the fault tests
 #                              under UndefinedBehaviorSanitizer
 #   ./setup.sh build           build only
 #   ./setup.sh tsan | ubsan    one of the sanitized test runs alone
+#   ./setup.sh translations    refresh the console's Qt Linguist files from the sources
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -16,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liberfa-dev libsqlite3-dev
   qt6-base-dev qt6-3d-dev qt6-charts-dev libqt6opengl6-dev libgl1-mesa-dri
   xvfb xauth fonts-dejavu-core
+  qt6-l10n-tools qt6-tools-dev qt6-tools-dev-tools fonts-wqy-microhei
 )
 
 install_missing() {
@@ -65,10 +69,19 @@ case "$mode" in
   tsan | ubsan) sanitized "$mode" "$@" ;;
   run)
     build
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      exec ./build/app/m3-console "$@"
+    fi
+    echo "setup: no display (DISPLAY and WAYLAND_DISPLAY unset): running the paper's arc headless instead of the console"
     mkdir -p out
     # A directory per run: a new run never replaces an earlier record.
     exec ./build/app/m3ctl simulate --scenario paper-arc \
       --out "out/paper-arc-$(date -u +%Y%m%dT%H%M%SZ)" "$@"
     ;;
-  *) echo "usage: $0 {run|test|build|tsan|ubsan}" >&2; exit 2 ;;
+  translations)
+    install_missing
+    /usr/lib/qt6/bin/lupdate -silent -no-obsolete -locations relative -I . ui app/console \
+      -ts ui/i18n/m3_console_en.ts ui/i18n/m3_console_zh_CN.ts
+    ;;
+  *) echo "usage: $0 {run|test|build|tsan|ubsan|translations}" >&2; exit 2 ;;
 esac

@@ -38,6 +38,12 @@ if(M3_BUILD_UI)
   target_include_directories(m3_console PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(m3_console PUBLIC m3_machine_service m3_ui_console PRIVATE m3_warnings)
   target_compile_definitions(m3_console PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The console's texts in English and Simplified Chinese (Qt Linguist files, compiled to .qm
+  # and embedded under :/i18n; `./setup.sh translations` refreshes them from the sources).
+  find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+  qt_add_translations(m3_console
+    TS_FILES ${PROJECT_SOURCE_DIR}/ui/i18n/m3_console_en.ts ${PROJECT_SOURCE_DIR}/ui/i18n/m3_console_zh_CN.ts
+    RESOURCE_PREFIX /i18n)
   add_executable(m3-console console/main.cpp)
   target_link_libraries(m3-console PRIVATE m3_console m3_warnings)
 endif()
