@@ -36,3 +36,23 @@ target_link_libraries(console_state_test PRIVATE m3_console Qt6::Test GTest::gte
 target_compile_definitions(console_state_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(console_state_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The whole console under Xvfb (software OpenGL): the screenshot with the 3D view, as a test
+# artefact; and m3-console's own --screenshot as people and the README use it.
+add_executable(console_screenshot_test console_screenshot_test.cpp)
+target_link_libraries(console_screenshot_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(console_screenshot_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                          M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
+if(XVFB_RUN)
+  add_test(NAME console_screenshot_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:console_screenshot_test>)
+  set_tests_properties(console_screenshot_xvfb PROPERTIES LABELS ui TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb")
+  add_test(NAME m3_console_screenshot_cli
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:m3-console>
+                   --data ${M3_TEST_ARTEFACTS}/m3-console-cli --utc 2026-12-18T01:00:00Z
+                   --screenshot ${M3_TEST_ARTEFACTS}/m3-console-main.png --after 4)
+  set_tests_properties(m3_console_screenshot_cli PROPERTIES LABELS ui TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "m3-console-main.png"
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${M3_TEST_ARTEFACTS}/m3-console-cli-config")
+endif()
