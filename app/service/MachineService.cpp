@@ -430,6 +430,7 @@ void MachineService::queueLoop() {
             }
             const double took = seconds(SteadyClock::now() - t0);
             if (took > pickPlanMaxS_.load()) pickPlanMaxS_.store(took);
+            if (prepared && prepared->id != 0 && prepared->check.accepted) notePlannedPath(*prepared);
             {
                 std::lock_guard lock(pickMutex_);
                 prepared_ = std::move(prepared);
@@ -558,6 +559,7 @@ void MachineService::publishSnapshot() {
     s.activeState = runner_->activeState();
     s.runnerEvent.assign(runner_->lastEvent());
     s.haltReason.assign(runner_->haltReason());
+    s.plannedPathVersion = plannedPathVersion_.load(std::memory_order_acquire);
     const std::vector<std::string>& alarms = session_->alarms();
     s.newAlarmCount = static_cast<int>(alarms.size() - alarmsSeen_);
     for (int k = 0; k < std::min(s.newAlarmCount, kSnapshotAlarms); ++k)
@@ -578,6 +580,35 @@ std::optional<service::PlantDrawing> MachineService::simulatedPlantDrawing() con
     d.anchorsM = p.anchorsM;
     d.cables = p.cables;
     return d;
+}
+
+void MachineService::notePlannedPath(const obs::PreparedPick& pick) {
+    // The feed the observation wants, from the slew's start to the program's end, every
+    // second (the 3D view's path ahead; sampled here on the queue thread, off the loop).
+    std::vector<Vec3> points;
+    const double from = pick.slewStartUnixS;
+    const double to = pick.program.endUnixS;
+    if (!(to > from) || to - from > 86400.0) return;
+    points.reserve(static_cast<std::size_t>(to - from) + 2);
+    const obs::Segment* segment = &pick.slew;
+    std::size_t next = 0;
+    for (double t = from; t <= to; t += 1.0) {
+        while (next < pick.program.segments.size() &&
+               t >= pick.program.segments[next].startCommandUnixS) {
+            segment = &pick.program.segments[next];
+            ++next;
+        }
+        points.push_back(segment->desiredFeedAt(t));
+    }
+    std::lock_guard lock(plannedPathMutex_);
+    plannedPath_ = std::move(points);
+    plannedPathVersion_.fetch_add(1, std::memory_order_acq_rel);
+}
+
+std::vector<Vec3> MachineService::plannedFeedPath(std::uint64_t& version) const {
+    std::lock_guard lock(plannedPathMutex_);
+    version = plannedPathVersion_.load(std::memory_order_acquire);
+    return plannedPath_;
 }
 
 }  // namespace m3::app

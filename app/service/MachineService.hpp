@@ -146,6 +146,7 @@ class MachineService final : public MachineLink {
     bool simulated() const override { return true; }
     std::vector<obs::QueueEntry> queueEntries() override { return queue_->list(); }
     std::optional<service::PlantDrawing> simulatedPlantDrawing() const override;
+    std::vector<Vec3> plannedFeedPath(std::uint64_t& version) const override;
     static constexpr std::size_t kSeriesCapacity = 8192;  ///< about 25 s at 330 Hz
     /// One reader only: moves every sample received so far to `sink(const SeriesSample&)`.
     /// A ring left full (nobody reading) drops the newest samples and counts them
@@ -196,6 +197,8 @@ class MachineService final : public MachineLink {
     void publishSnapshot();
     void fillTiming(ServiceLoopTiming& out) const;
     void refuseAll(std::deque<Pending>& pending, const std::string& why);
+    /// Keeps the feed path a prepared pick will follow (queue thread).
+    void notePlannedPath(const obs::PreparedPick& pick);
     CommandReply refusal(const std::string& reason) const;
 
     Config config_;
@@ -236,6 +239,10 @@ class MachineService final : public MachineLink {
     std::atomic<bool> pickReady_{false};
     std::atomic<double> pickPlanMaxS_{0.0};  ///< the longest preparation (queue thread)
     bool pickRequested_ = false;             ///< control thread only
+
+    mutable std::mutex plannedPathMutex_;
+    std::vector<Vec3> plannedPath_;  ///< under plannedPathMutex_
+    std::atomic<std::uint64_t> plannedPathVersion_{0};
 
     TripleBuffer<ServiceSnapshot> snapshots_;
     SpscQueue<SeriesSample, kSeriesCapacity> series_;

@@ -154,6 +154,8 @@ struct ServiceSnapshot {
 
     ServiceLoopTiming timing;
     std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
+    /// Changes whenever the planned feed path (MachineLink::plannedFeedPath) does.
+    std::uint64_t plannedPathVersion = 0;
 };
 
 /// SIMULATION ONLY: the plant's own cable geometry (its tower tops, anchors and per-cable
@@ -189,6 +191,9 @@ class MachineLink {
     virtual const sky::SkyModel& sky() const = 0;
     /// SIMULATION ONLY (nullopt on the machine): what the console needs to draw the truth.
     virtual std::optional<PlantDrawing> simulatedPlantDrawing() const { return std::nullopt; }
+    /// The feed path the current or next observation follows (slew included), every second of
+    /// its time, and its version (which changes with every new pick); empty before one.
+    virtual std::vector<Vec3> plannedFeedPath(std::uint64_t& version) const = 0;
 };
 
 }  // namespace m3::service

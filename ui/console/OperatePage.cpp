@@ -77,6 +77,11 @@ OperatePage::~OperatePage() = default;
 void OperatePage::setPathAhead(const Polyline& pointsM) { feeder_->setPathAhead(pointsM); }
 
 void OperatePage::onSnapshot(const service::ServiceSnapshot& s) {
+    if (s.plannedPathVersion != pathVersion_) {
+        std::uint64_t version = 0;
+        feeder_->setPathAhead(client_.link().plannedFeedPath(version));
+        pathVersion_ = version;
+    }
     if (isVisible()) feeder_->offer(s);
     const Vec6& c = s.cabinEstimatePose;
     QString text = s.haveCabin

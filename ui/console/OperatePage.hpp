@@ -37,6 +37,7 @@ class OperatePage : public QWidget {
     SceneFeeder* feeder_ = nullptr;
     QLabel* readout_ = nullptr;
     QVBoxLayout* plotArea_ = nullptr;
+    std::uint64_t pathVersion_ = 0;
 };
 
 }  // namespace m3::ui
