@@ -31,7 +31,7 @@ target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
 add_library(m3_ui_console STATIC
   console/HoldToConfirmButton.cpp console/StopButton.cpp console/StateStrip.cpp
   console/SimulationBanner.cpp console/SkyClock.cpp console/SceneFeeder.cpp
-  console/OperatePage.cpp console/Theme.cpp console/MainWindow.cpp)
+  console/OperatePage.cpp console/Theme.cpp console/MainWindow.cpp console/SettingsPage.cpp)
 set_target_properties(m3_ui_console PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_console PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_console PUBLIC m3_ui_client m3_ui_scene core Qt6::Widgets PRIVATE m3_warnings)

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/config/ConfigLoader.hpp"
+#include "ui/console/SettingsPage.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 
 namespace m3::app {
@@ -35,6 +36,15 @@ Console::Console(const ConsoleOptions& options) {
     service_->start();
     client_ = std::make_unique<ui::MachineClient>(*service_);
     window_ = std::make_unique<ui::MainWindow>(*client_);
+    const QString about =
+        QObject::tr("Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.\n"
+                    "Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; "
+                    "Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.")
+            .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
+            .arg(options.seed)
+            .arg(QString::fromStdString(options.dataDir));
+    window_->addPage(QStringLiteral("settings"), new ui::SettingsPage(about),
+                     QObject::tr("Settings"));
 }
 
 Console::~Console() {
