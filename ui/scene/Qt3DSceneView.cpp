@@ -113,6 +113,8 @@ void main() { fragColor = color; }
 )";
 
 /// Unlit single-colour material: lines of lineWidth pixels, or surfaces when lineWidth is 0.
+/// Hairlines (1 px: the grid and the wireframes, most of the segments) are plain GL lines: the
+/// wide-line geometry shader costs most of a software renderer's frame.
 Qt3DRender::QMaterial* flatMaterial(QEntity* owner, const QColor& color, float lineWidth,
                                     bool translucent, Qt3DRender::QParameter** colorParameter) {
     auto* material = new Qt3DRender::QMaterial(owner);
@@ -133,7 +135,7 @@ Qt3DRender::QMaterial* flatMaterial(QEntity* owner, const QColor& color, float l
     auto* pass = new Qt3DRender::QRenderPass(technique);
     auto* program = new Qt3DRender::QShaderProgram(pass);
     program->setVertexShaderCode(kVertexShader);
-    if (lineWidth > 0.0f) program->setGeometryShaderCode(kLineGeometryShader);
+    if (lineWidth > 1.0f) program->setGeometryShaderCode(kLineGeometryShader);
     program->setFragmentShaderCode(kFragmentShader);
     pass->setShaderProgram(program);
     if (translucent) {
