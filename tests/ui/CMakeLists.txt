@@ -56,3 +56,11 @@ if(XVFB_RUN)
                        PASS_REGULAR_EXPRESSION "m3-console-main.png"
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${M3_TEST_ARTEFACTS}/m3-console-cli-config")
 endif()
+
+# The console in English and in Simplified Chinese (offscreen), a screenshot of each.
+add_executable(console_language_test console_language_test.cpp)
+target_link_libraries(console_language_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(console_language_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                        M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
+gtest_discover_tests(console_language_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

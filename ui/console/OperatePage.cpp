@@ -40,7 +40,7 @@ OperatePage::OperatePage(MachineClient& client, QWidget* parent)
         auto* b = new QPushButton(tr(p.name), left);
         b->setObjectName(QStringLiteral("camera_%1").arg(toString(p.preset)));
         b->setAccessibleName(tr("Camera: %1").arg(tr(p.name)));
-        b->setToolTip(tr("Camera preset %1 (%2). Drag to orbit, right-drag to pan, wheel to zoom")
+        b->setToolTip(tr("Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms")
                           .arg(tr(p.name), QLatin1String(p.key)));
         b->setShortcut(QKeySequence(QLatin1String(p.key)));
         const CameraPreset preset = p.preset;

@@ -2,6 +2,20 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>QObject</name>
+    <message>
+        <location filename="../../app/console/Console.cpp" line="+40"/>
+        <source>Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.
+Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>m3::ui::MachineClient</name>
     <message>
         <location filename="../console/MachineClient.cpp" line="+88"/>
@@ -86,7 +100,7 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Camera preset %1 (%2). Drag to orbit, right-drag to pan, wheel to zoom</source>
+        <source>Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -95,7 +109,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+34"/>
         <source>Cabin (tracker)  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °</source>
         <translation type="unfinished"></translation>
     </message>
@@ -112,6 +126,56 @@
     <message>
         <location line="+7"/>
         <source>SIMULATION truth: feed error %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>m3::ui::SettingsPage</name>
+    <message>
+        <location filename="../console/SettingsPage.cpp" line="+16"/>
+        <source>Dark (control room at night)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Light</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+2"/>
+        <source>Theme</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>The console&apos;s colours; applied at once</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Follow the system (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+2"/>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>The console&apos;s language; applied at the next start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The language changes at the next start of the console.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Machine</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
