@@ -19,3 +19,8 @@ target_link_libraries(m3_ui_scene PUBLIC m3_ui_scene_model core Qt6::Widgets Qt6
 add_executable(m3-scene-demo scene/SceneDemo.cpp)
 target_link_libraries(m3-scene-demo PRIVATE m3_ui_scene core m3_warnings)
 target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Replay of a recorded run: the record read back and its figures recomputed (plain C++, no Qt)...
+add_library(m3_ui_replay_model STATIC replay/ReplayRun.cpp replay/ReplayFigures.cpp)
+target_include_directories(m3_ui_replay_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_replay_model PUBLIC m3_ui_scene_model core PRIVATE m3_warnings)
