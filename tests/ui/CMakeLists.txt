@@ -27,3 +27,16 @@ target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PRO
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# Replay of a recorded run: a real `m3ctl simulate` run (the executable, as a child process),
+# then its record read back; the figures must equal its summary.json.
+add_executable(replay_run_test replay_run_test.cpp)
+target_link_libraries(replay_run_test PRIVATE m3_ui_replay_model GTest::gtest GTest::gtest_main
+                                              nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(replay_run_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>")
+add_dependencies(replay_run_test m3ctl)
+gtest_discover_tests(replay_run_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui TIMEOUT 180)
+add_executable(replay_figures_test replay_figures_test.cpp)
+target_link_libraries(replay_figures_test PRIVATE m3_ui_replay_model GTest::gtest GTest::gtest_main
+                                                  m3_warnings)
+gtest_discover_tests(replay_figures_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
