@@ -24,3 +24,10 @@ target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE
 add_library(m3_ui_replay_model STATIC replay/ReplayRun.cpp replay/ReplayFigures.cpp)
 target_include_directories(m3_ui_replay_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_replay_model PUBLIC m3_ui_scene_model core PRIVATE m3_warnings)
+# ...and its page: the figures, a time slider, the 3D view at the scrubbed instant, room for plots.
+add_library(m3_ui_replay STATIC replay/ReplayPage.cpp replay/ReplayPage.hpp
+                                replay/ReplayFigureText.cpp replay/ReplayFigureText.hpp)
+set_target_properties(m3_ui_replay PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_replay PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_replay PUBLIC m3_ui_replay_model m3_ui_scene Qt6::Widgets
+                                   PRIVATE m3_warnings)
