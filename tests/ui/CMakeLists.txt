@@ -40,3 +40,14 @@ add_executable(replay_figures_test replay_figures_test.cpp)
 target_link_libraries(replay_figures_test PRIVATE m3_ui_replay_model GTest::gtest GTest::gtest_main
                                                   m3_warnings)
 gtest_discover_tests(replay_figures_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+
+# The replay page offscreen (its 3D view is the fallback there) on a real run's record.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(replay_page_test replay_page_test.cpp)
+target_link_libraries(replay_page_test PRIVATE m3_ui_replay Qt6::Test GTest::gtest
+                                               nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(replay_page_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>")
+add_dependencies(replay_page_test m3ctl)
+add_test(NAME replay_page_offscreen COMMAND replay_page_test)
+set_tests_properties(replay_page_offscreen PROPERTIES LABELS ui TIMEOUT 180
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
