@@ -46,7 +46,8 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(replay_page_test replay_page_test.cpp)
 target_link_libraries(replay_page_test PRIVATE m3_ui_replay Qt6::Test GTest::gtest
                                                nlohmann_json::nlohmann_json m3_warnings)
-target_compile_definitions(replay_page_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>")
+target_compile_definitions(replay_page_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                   M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 add_dependencies(replay_page_test m3ctl)
 add_test(NAME replay_page_offscreen COMMAND replay_page_test)
 set_tests_properties(replay_page_offscreen PROPERTIES LABELS ui TIMEOUT 180

@@ -71,6 +71,9 @@ TEST_F(ReplayPageTest, TheFiguresTableShowsTheSummarysNumbers) {
         ++compared;
     }
     EXPECT_GE(compared, 24);
+    // For people: the page as it shows the record (build/test-artefacts/replay_page.png).
+    page.resize(1280, 900);
+    page.grab().save(QStringLiteral(M3_ARTEFACT_DIR "/replay_page.png"));
     // One figure by hand, independent of the page's formatting helpers.
     for (int row = 0; row < table->rowCount(); ++row)
         if (table->item(row, 0)->data(Qt::UserRole).toString() == "cabin_error_mm.y.rms") {

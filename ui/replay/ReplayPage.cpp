@@ -102,11 +102,14 @@ void ReplayPage::buildLayout() {
     figures_->setHorizontalHeaderLabels({tr("Figure"), tr("Value"), tr("Unit"), tr("Window")});
     figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     figures_->verticalHeader()->setVisible(false);
-    figures_->horizontalHeader()->setSectionResizeMode(kFigureName, QHeaderView::ResizeToContents);
+    figures_->setWordWrap(false);
+    for (int column : {kFigureName, kFigureValue, kFigureUnit})
+        figures_->horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     figures_->horizontalHeader()->setStretchLastSection(true);
+    figures_->setMinimumWidth(560);
     split->addWidget(figures_);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
     top->addWidget(split, 3);
 
     // The integrator's plots go here, above the cursor's time.
@@ -265,7 +268,9 @@ void ReplayPage::fillFigures() {
         figures_->setItem(row, kFigureName, name);
         figures_->setItem(row, kFigureValue, value);
         figures_->setItem(row, kFigureUnit, new QTableWidgetItem(unitText(f.unit)));
-        figures_->setItem(row, kFigureWindow, new QTableWidgetItem(figureWindowText(f)));
+        auto* window = new QTableWidgetItem(figureWindowText(f));
+        window->setToolTip(window->text());
+        figures_->setItem(row, kFigureWindow, window);
     }
 }
 
