@@ -31,3 +31,7 @@ set_target_properties(m3_ui_replay PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_replay PUBLIC m3_ui_replay_model m3_ui_scene Qt6::Widgets
                                    PRIVATE m3_warnings)
+
+# The replay page alone on a record: for people and screenshots until the console takes it in.
+add_executable(m3-replay-demo replay/ReplayDemo.cpp)
+target_link_libraries(m3-replay-demo PRIVATE m3_ui_replay m3_warnings)
