@@ -202,6 +202,23 @@ TEST(ReplayRunRefusal, ARecordOfAnotherSchemaVersionIsRefusedSayingWhich) {
     }
 }
 
+TEST_F(ReplayRunTest, AnObservationRunsTrackingFiguresAreUnavailable) {
+    // Its summary counts the observing spans only, which the record does not mark.
+    const fs::path path = m3::test::ScratchFiles::freshDir("observations") / "run.sqlite";
+    fs::copy_file(runDir() / "run.sqlite", path);
+    {
+        records::sqlite::Database db(path.string(), SQLITE_OPEN_READWRITE);
+        db.exec("UPDATE run SET name = 'observations'", "name");
+    }
+    const ReplayRun run(path);
+    for (const char* key : {"samples", "cabin_error_mm.x.rms", "feed_peak_steady_mm"}) {
+        ASSERT_NE(run.figure(key), nullptr) << key;
+        EXPECT_FALSE(run.figure(key)->value.has_value()) << key;
+        EXPECT_FALSE(run.figure(key)->unavailableReason.empty()) << key;
+    }
+    ASSERT_TRUE(run.figure("planner_ms.max")->value.has_value());
+}
+
 TEST(ReplayRunRefusal, AMissingFileIsRefusedNamingIt) {
     const fs::path path = m3::test::ScratchFiles::freshDir("missing") / "run.sqlite";
     const std::string reason = refusalOf(path);

@@ -11,6 +11,8 @@
 namespace m3::ui {
 namespace {
 
+// The run name SimSession gives an observation run (app/session: toString(Scenario)).
+constexpr const char* kObservationRunName = "observations";
 constexpr int kLastSupervisorState = static_cast<int>(SupervisorState::Fault);
 
 std::string quotedPath(const std::filesystem::path& path) {
@@ -113,6 +115,18 @@ ReplayRun::ReplayRun(const std::filesystem::path& recordPath) : path_(recordPath
     // queue drops rows. Either way the figures come from fewer cycles than the summary's.
     decimated_ = info_.rowsDropped > 0 || info_.notes.find("recorded at") != std::string::npos;
     figures_ = computeReplayFigures(series_);
+    // An observation run's summary counts only the cycles spent observing a source (the
+    // session's statistics gate), which the record does not mark: figures over the tracking
+    // would differ from it, so they are not shown.
+    if (info_.name == kObservationRunName)
+        for (ReplayFigure& f : figures_)
+            if (f.window == FigureWindow::Tracking || f.window == FigureWindow::TrackingFirst20s ||
+                f.window == FigureWindow::TrackingAfter20s) {
+                f.value.reset();
+                f.unavailableReason =
+                    "an observation run counts only its observing spans, which the record does "
+                    "not mark";
+            }
 }
 
 ReplayRun::~ReplayRun() = default;
