@@ -20,6 +20,22 @@ add_executable(m3-scene-demo scene/SceneDemo.cpp)
 target_link_libraries(m3-scene-demo PRIVATE m3_ui_scene core m3_warnings)
 target_compile_definitions(m3-scene-demo PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The console's link to the machine service (snapshots and series in, commands out).
+add_library(m3_ui_client STATIC console/MachineClient.cpp console/MachineClient.hpp)
+set_target_properties(m3_ui_client PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
+
+# The console's window and its always-visible parts (STOP, the machine's chain, the clock, the
+# SIMULATION banner) and the operator's page with the 3D view.
+add_library(m3_ui_console STATIC
+  console/HoldToConfirmButton.cpp console/StopButton.cpp console/StateStrip.cpp
+  console/SimulationBanner.cpp console/SkyClock.cpp console/SceneFeeder.cpp
+  console/OperatePage.cpp console/Theme.cpp console/MainWindow.cpp)
+set_target_properties(m3_ui_console PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_console PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_console PUBLIC m3_ui_client m3_ui_scene core Qt6::Widgets PRIVATE m3_warnings)
+
 # Replay of a recorded run: the record read back and its figures recomputed (plain C++, no Qt)...
 add_library(m3_ui_replay_model STATIC replay/ReplayRun.cpp replay/ReplayFigures.cpp)
 target_include_directories(m3_ui_replay_model PUBLIC ${PROJECT_SOURCE_DIR})

@@ -77,29 +77,6 @@ struct MachineService::Histogram {
     double max = 0.0;
 };
 
-const char* toString(QueueAction action) {
-    switch (action) {
-        case QueueAction::Run:
-            return "run";
-        case QueueAction::Stop:
-            return "stop";
-        case QueueAction::Hold:
-            return "hold";
-        case QueueAction::Resume:
-            return "resume";
-        case QueueAction::Abort:
-            return "abort";
-        case QueueAction::Add:
-            return "add";
-        case QueueAction::Remove:
-            return "remove";
-        case QueueAction::MoveUp:
-            return "move up";
-        case QueueAction::MoveDown:
-            return "move down";
-    }
-    return "?";
-}
 
 MachineService::MachineService(const Config& config, const sim::SimSettings& settings,
                                const MachineServiceOptions& options)
@@ -591,6 +568,16 @@ void MachineService::publishSnapshot() {
     fillTiming(s.timing);
     s.seriesDropped = seriesDropped_.load(std::memory_order_relaxed);
     snapshots_.publish();
+}
+
+std::optional<service::PlantDrawing> MachineService::simulatedPlantDrawing() const {
+    // The plant's parameters are fixed at construction: read without the control thread.
+    const sim::PlantParameters& p = session_->plant().parameters();
+    service::PlantDrawing d;
+    d.towerTopsM = p.towerTopsM;
+    d.anchorsM = p.anchorsM;
+    d.cables = p.cables;
+    return d;
 }
 
 }  // namespace m3::app
