@@ -15,6 +15,8 @@
 #include <QTableWidget>
 #include <QTest>
 #include <fstream>
+#include <functional>
+#include <memory>
 
 #include "ReplayTestSupport.hpp"
 #include "ui/replay/ReplayFigureText.hpp"
@@ -28,6 +30,26 @@ namespace fs = std::filesystem;
 
 const auto* const kScratch =
     ::testing::AddGlobalTestEnvironment(new m3::test::ScratchFiles("replay-page"));
+
+/// A 3D view that keeps what it was given to show.
+class RecordingSceneView : public SceneView {
+  public:
+    void show(const SceneState& state) override {
+        ++shown;
+        last = state;
+    }
+    void setCameraPreset(CameraPreset) override {}
+    QWidget* widget() override { return &widget_; }
+    bool rendersScene() const override { return false; }
+    QString unavailableReason() const override { return QStringLiteral("test view"); }
+    void grabFrame(std::function<void(const QImage&)> done) override { done(QImage()); }
+
+    int shown = 0;
+    SceneState last;
+
+  private:
+    QLabel widget_{QStringLiteral("test view")};
+};
 
 class ReplayPageTest : public ::testing::Test {
   protected:
@@ -117,6 +139,24 @@ TEST_F(ReplayPageTest, MovingTheSliderMovesTheReadoutAndTheFrame) {
     const Vec3 cabin = after.scene.cabin.translation();
     EXPECT_TRUE(fallback->text().contains(QString::number(cabin.z(), 'f', 3)));
     EXPECT_TRUE(fallback->text().contains(QString::number(cabin.x(), 'f', 3)));
+}
+
+TEST_F(ReplayPageTest, TheViewShowsTheFrameAtTheSlidersTime) {
+    auto recording = std::make_unique<RecordingSceneView>();
+    RecordingSceneView* view = recording.get();
+    ReplayPage page(nullptr, std::move(recording));
+    ASSERT_TRUE(page.openRun(recordPath()));
+    ASSERT_EQ(view->shown, 1);
+    EXPECT_EQ(view->last.cabinPose, page.run()->frameAt(page.run()->startS()).cabinPose);
+    QSlider* slider = page.timeSlider();
+    for (int value : {slider->maximum() / 4, slider->maximum() / 2, slider->maximum()}) {
+        slider->setValue(value);
+        const ReplayFrame expected = page.run()->frameAt(page.run()->startS() + value / 1000.0);
+        EXPECT_EQ(view->last.cabinPose, expected.cabinPose) << value;
+        EXPECT_EQ(view->last.stewart.legLengthsM, expected.scene.stewart.legLengthsM) << value;
+        EXPECT_EQ(view->last.feedPositionM, expected.scene.feedPositionM) << value;
+    }
+    EXPECT_EQ(view->shown, 4);
 }
 
 TEST_F(ReplayPageTest, KeysStepAndPlay) {

@@ -39,11 +39,11 @@ QString unitText(const std::string& unit) {
 
 }  // namespace
 
-ReplayPage::ReplayPage(QWidget* parent)
+ReplayPage::ReplayPage(QWidget* parent, std::unique_ptr<SceneView> view)
     : QWidget(parent), playClock_(std::make_unique<QElapsedTimer>()) {
     setObjectName(QStringLiteral("replayPage"));
     setAccessibleName(tr("Replay of a recorded run"));
-    buildLayout();
+    buildLayout(std::move(view));
     addShortcuts();
     playTimer_ = new QTimer(this);
     playTimer_->setInterval(kPlaybackTickMs);
@@ -52,7 +52,7 @@ ReplayPage::ReplayPage(QWidget* parent)
 
 ReplayPage::~ReplayPage() = default;
 
-void ReplayPage::buildLayout() {
+void ReplayPage::buildLayout(std::unique_ptr<SceneView> view) {
     auto* top = new QVBoxLayout(this);
 
     auto* openRow = new QHBoxLayout;
@@ -90,7 +90,7 @@ void ReplayPage::buildLayout() {
     top->addLayout(info);
 
     auto* split = new QSplitter(Qt::Horizontal, this);
-    view_ = createSceneView(split);
+    view_ = view ? std::move(view) : createSceneView(split);
     view_->widget()->setAccessibleName(tr("3D view of the machine at the replayed time"));
     split->addWidget(view_->widget());
     figures_ = new QTableWidget(0, kFigureColumns, split);

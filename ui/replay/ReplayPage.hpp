@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "ui/replay/ReplayRun.hpp"
+#include "ui/scene/SceneView.hpp"
 
 class QComboBox;
 class QElapsedTimer;
@@ -22,8 +23,6 @@ class QTimer;
 
 namespace m3::ui {
 
-class SceneView;
-
 class ReplayPage : public QWidget {
     Q_OBJECT
 
@@ -31,7 +30,9 @@ class ReplayPage : public QWidget {
     /// Step of Left/Right and of the slider's arrows.
     static constexpr double kStepS = 0.1;
 
-    explicit ReplayPage(QWidget* parent = nullptr);
+    /// `view`: the 3D view to show the frames in; null: createSceneView (Qt3D, or its
+    /// fallback without OpenGL). The page takes it and puts its widget in its layout.
+    explicit ReplayPage(QWidget* parent = nullptr, std::unique_ptr<SceneView> view = nullptr);
     ~ReplayPage() override;
 
     /// Opens the record at `path`. False when it is refused: the reason (naming the file) is
@@ -90,7 +91,7 @@ class ReplayPage : public QWidget {
     void playingChanged(bool playing);
 
   private:
-    void buildLayout();
+    void buildLayout(std::unique_ptr<SceneView> view);
     void addShortcuts();
     void showRunInfo();
     void fillFigures();
