@@ -27,6 +27,23 @@ target_link_libraries(m3ctl PRIVATE m3ctl_commands m3_warnings)
 # The machine service: owns the simulated world and the controller, runs the control loop in
 # real time on its own thread with the observation runner; commands in, snapshots out. No Qt.
 find_package(Threads REQUIRED)
-add_library(m3_service STATIC service/MachineService.cpp)
-target_include_directories(m3_service PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(m3_service PUBLIC m3_session Threads::Threads PRIVATE m3_warnings)
+add_library(m3_machine_service STATIC service/MachineService.cpp)
+target_include_directories(m3_machine_service PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_machine_service PUBLIC m3_session Threads::Threads PRIVATE m3_warnings)
+
+if(M3_BUILD_UI)
+  # The operator console: the machine service on the simulators, the console's window on it.
+  find_package(Qt6 REQUIRED COMPONENTS Widgets)
+  add_library(m3_console STATIC console/Console.cpp)
+  target_include_directories(m3_console PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(m3_console PUBLIC m3_machine_service m3_ui_console m3_ui_replay PRIVATE m3_warnings)
+  target_compile_definitions(m3_console PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The console's texts in English and Simplified Chinese (Qt Linguist files, compiled to .qm
+  # and embedded under :/i18n; `./setup.sh translations` refreshes them from the sources).
+  find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+  qt_add_translations(m3_console
+    TS_FILES ${PROJECT_SOURCE_DIR}/ui/i18n/m3_console_en.ts ${PROJECT_SOURCE_DIR}/ui/i18n/m3_console_zh_CN.ts
+    RESOURCE_PREFIX /i18n)
+  add_executable(m3-console console/main.cpp)
+  target_link_libraries(m3-console PRIVATE m3_console m3_warnings)
+endif()

@@ -1,0 +1,60 @@
+#include "app/console/Console.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/config/ConfigLoader.hpp"
+#include "ui/console/SettingsPage.hpp"
+#include "ui/replay/ReplayPage.hpp"
+#include "drivers/sim/SimSettingsLoader.hpp"
+
+namespace m3::app {
+
+std::string defaultConsoleConfigPath() {
+    const std::filesystem::path local = "resources/config/fast50m.yaml";
+    if (std::filesystem::exists(local)) return local.string();
+    return std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml";
+}
+
+namespace {
+double wallUtcNow() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+}  // namespace
+
+Console::Console(const ConsoleOptions& options) {
+    const std::string path =
+        options.configPath.empty() ? defaultConsoleConfigPath() : options.configPath;
+    config_ = loadConfig(path);
+    std::filesystem::create_directories(options.dataDir);
+    MachineServiceOptions service;
+    service.session.seed = options.seed;
+    service.utcStartUnixS = options.utcUnixS.value_or(wallUtcNow());
+    service.queuePath = (std::filesystem::path(options.dataDir) / "queue.sqlite").string();
+    service.realTimePriority = options.realTimePriority;
+    service_ = std::make_unique<MachineService>(config_, sim::loadSimSettings(path), service);
+    service_->start();
+    client_ = std::make_unique<ui::MachineClient>(*service_);
+    window_ = std::make_unique<ui::MainWindow>(*client_);
+    const QString about =
+        QObject::tr("Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.\n"
+                    "Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; "
+                    "Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.")
+            .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
+            .arg(options.seed)
+            .arg(QString::fromStdString(options.dataDir));
+    window_->addPage(QStringLiteral("replay"), new ui::ReplayPage(), QObject::tr("Replay"));
+    window_->addPage(QStringLiteral("settings"), new ui::SettingsPage(about),
+                     QObject::tr("Settings"));
+}
+
+Console::~Console() {
+    // The window and the client first (they hold references to the service), then the
+    // machine: stop() e-stops it and joins its threads.
+    window_.reset();
+    client_.reset();
+    service_->stop();
+}
+
+}  // namespace m3::app
