@@ -4,22 +4,23 @@
 // It draws only when told (showTimeRange): PlotsPage's timer decides when, at most 30 Hz.
 //
 // Drawn with QCustomPlot (Qt6 build; Debian libqcustomplot-dev, libqcustomplot2.1-qt6), chosen
-// by measurement: tests/bench/plot_bench.cpp, one chart of 3 channels, 800 x 300 px, into a
-// QImage offscreen, decimated to 720 columns afresh every redraw; medians of 5, CPU time, two
-// runs on the shared 2-core machine under a load of 6 and of 10 (wall times 1.5-3 times more):
+// by measurement: tests/bench/plot_bench.cpp (m3_plot_bench), one chart of 3 channels,
+// 800 x 300 px, into a QImage offscreen, decimated to 720 columns afresh at every redraw;
+// medians of 5, CPU time (wall in brackets), on the shared 2-core machine at a load of 4.5:
 //
-//   window                     Qt Charts    QCustomPlot   QCustomPlot fast   plain QPainter
-//   last 10 s (3300 samples)   5.3-4.8 ms   0.67-0.73 ms    0.60-0.67 ms       0.50 ms
-//   whole 30 min (594 000)     10.1-12.7    4.3-8.1         2.4-4.9            4.1-6.6
-//   (the decimation's share: 0.07-0.08 ms and 0.6-1.9 ms)
+//   window                     Qt Charts      QCustomPlot    QCustomPlot fast   plain QPainter
+//   last 10 s (3300 samples)   4.65 (9.9) ms  0.74 (1.5) ms  0.67 (1.2) ms      0.49 (0.6) ms
+//   whole 30 min (594 000)     13.1 (27.4)    6.2 (12.3)     3.3 (5.4)          4.1 (4.8)
+//   (the decimation's share: 0.07 and 1.1 ms)
 //
 // QCustomPlot ("fast": its fast polylines, no antialiasing; the decimated line is dense vertical
-// strokes, antialiasing buys nothing there) is 7-9 times faster than Qt Charts on the live window
-// and 2.6-4 times on the whole run, as fast as drawing by hand, and gives axes, ticks, legend,
-// wheel and rubber-band zoom for free. Qt Charts' QGraphicsScene costs 5 ms a chart even for
-// 10 s: six charts would take most of a 30 Hz frame. The whole page (6 charts, 21 channels,
-// 1400 x 900, plots_page_test, same machine): 9-13 ms of CPU a redraw for 10 s, 19-37 ms for the
-// whole run (23-54 ms at 30 min); half of it Qt's raster engine drawing the lines.
+// strokes, antialiasing buys nothing there) is 7 times faster than Qt Charts on the live window
+// and 4 times on the whole run (two earlier runs at loads of 6 and 10: 7-9 and 2.6-4 times), as
+// fast as drawing by hand, and gives axes, ticks, legend, wheel and rubber-band zoom for free.
+// Qt Charts' QGraphicsScene costs 5 ms a chart even for 10 s: six charts would take most of a
+// 30 Hz frame. The whole page (6 charts, 21 channels, 1400 x 900, plots_page_test, same
+// machine): 8.5-13 ms of CPU a redraw for 10 s, 16-37 ms for the whole run (22-54 ms at 30 min),
+// half of it Qt's raster engine drawing the lines; hence PlotsPage redraws a long window seldom.
 #include <QColor>
 #include <QString>
 #include <QWidget>

@@ -6,7 +6,7 @@
 // append() and appendMany() only store (330 Hz costs nothing on screen); a timer redraws at most
 // 30 times a second, and only when new data arrived or the view changed. New data alone redraw
 // once the window has moved by about one pixel column (30 Hz for 10 s, once a second for the
-// whole run: a redraw of the whole run costs 19-37 ms of CPU, measured in plots_page_test). Paused,
+// whole run: a redraw of the whole run costs 16-37 ms of CPU, measured in plots_page_test). Paused,
 // the shown range stands while the data still accumulate; Resume catches up. A zoom (wheel or
 // rubber band on any chart: all share the time axis) holds its range until Reset zoom (or a
 // double-click).
