@@ -225,6 +225,8 @@ TEST_F(PlotsPageTest, CsvHoldsExactlyTheWindowsSamplesAtFullRate) {
     ASSERT_FALSE(lines.empty());
     EXPECT_EQ(lines[0], header);
     EXPECT_EQ(lines[0].substr(0, 24), "time_s,cabin_error_x_mm,");
+    EXPECT_NE(lines[0].find(",tension_1_N,"), std::string::npos);
+    EXPECT_NE(lines[0].find(",leg_stroke_6_m,theta_deg,planner_ms"), std::string::npos);
 
     std::vector<const PlotFrame*> inside;
     for (const PlotFrame& f : minute) {

@@ -1,6 +1,7 @@
 #pragma once
 // A PlotFrame as the store's flat channels, and the channels' machine-readable names with their
-// units (the CSV header: never translated, scripts read it).
+// units as the project writes them (`tension_1_N`; the CSV header: never translated, scripts
+// read it).
 #include <array>
 #include <cstddef>
 #include <string_view>
@@ -40,8 +41,8 @@ inline std::array<float, channel::kCount> channelValues(const PlotFrame& frame) 
 inline constexpr std::array<std::string_view, channel::kCount + 1> kCsvColumns{
     "time_s",          "cabin_error_x_mm", "cabin_error_y_mm", "cabin_error_z_mm",
     "feed_error_x_mm", "feed_error_y_mm",  "feed_error_z_mm",  "orientation_error_arcmin",
-    "tension_1_n",     "tension_2_n",      "tension_3_n",      "tension_4_n",
-    "tension_5_n",     "tension_6_n",      "leg_stroke_1_m",   "leg_stroke_2_m",
+    "tension_1_N",     "tension_2_N",      "tension_3_N",      "tension_4_N",
+    "tension_5_N",     "tension_6_N",      "leg_stroke_1_m",   "leg_stroke_2_m",
     "leg_stroke_3_m",  "leg_stroke_4_m",   "leg_stroke_5_m",   "leg_stroke_6_m",
     "theta_deg",       "planner_ms",
 };
