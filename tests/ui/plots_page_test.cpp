@@ -256,6 +256,26 @@ TEST_F(PlotsPageTest, CsvHoldsExactlyTheWindowsSamplesAtFullRate) {
     }
 }
 
+TEST(PlotsPageHistory, CsvOfAWindowReachingIntoTheHistoryHoldsItsFullRatePartOnly) {
+    // Full rate for the last 20 s only: the whole run's CSV starts there (the older samples
+    // exist as min/max buckets, drawn but not exported). A frame back in time is refused.
+    PlotsPage page(SeriesStore::Options{20.0, 1.0});
+    page.appendMany(frames(0, 330 * 60));
+    page.append(frameAt(100));
+    EXPECT_EQ(page.store().rejectedCount(), 1U);
+    page.setWindowSeconds(PlotsPage::kWholeRun);
+    EXPECT_DOUBLE_EQ(page.displayedRange().first, 0.0);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("whole.csv"));
+    ASSERT_TRUE(page.exportCsv(path));
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = file.readAll().split('\n');
+    // Header, the samples of the last 20 s (20 * 330 + 1), and the empty piece after the last \n.
+    EXPECT_NEAR(static_cast<double>(lines.size()), 1 + 20 * 330 + 1 + 1, 1.0);
+    EXPECT_NEAR(lines[1].split(',')[0].toDouble(), page.store().lastTimeS() - 20.0, 0.01);
+}
+
 int pixelsOf(const QImage& image, const QColor& colour) {
     int count = 0;
     for (int y = 0; y < image.height(); ++y) {
