@@ -34,7 +34,7 @@ add_library(m3_ui_console STATIC
   console/OperatePage.cpp console/Theme.cpp console/MainWindow.cpp console/SettingsPage.cpp)
 set_target_properties(m3_ui_console PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_console PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(m3_ui_console PUBLIC m3_ui_client m3_ui_scene core Qt6::Widgets PRIVATE m3_warnings)
+target_link_libraries(m3_ui_console PUBLIC m3_ui_client m3_ui_scene m3_ui_plots core Qt6::Widgets PRIVATE m3_warnings)
 
 # Replay of a recorded run: the record read back and its figures recomputed (plain C++, no Qt)...
 add_library(m3_ui_replay_model STATIC replay/ReplayRun.cpp replay/ReplayFigures.cpp)

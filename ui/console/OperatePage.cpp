@@ -6,9 +6,11 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <cmath>
+#include <limits>
 
 #include "ui/console/MachineClient.hpp"
 #include "ui/console/SceneFeeder.hpp"
+#include "ui/plots/PlotsPage.hpp"
 
 namespace m3::ui {
 
@@ -61,6 +63,17 @@ OperatePage::OperatePage(MachineClient& client, QWidget* parent)
     auto* right = new QWidget(splitter);
     plotArea_ = new QVBoxLayout(right);
     plotArea_->setContentsMargins(0, 0, 0, 0);
+    plots_ = new PlotsPage(right);
+    plots_->setObjectName(QStringLiteral("livePlots"));
+    const Config& config = client_.config();
+    plots_->setTensionLimits(config.cable.minTensionN, config.cable.maxTensionN);
+    plots_->setStrokeLimits(config.stewart.legMinM, config.stewart.legMaxM);
+    plotArea_->addWidget(plots_);
+    connect(&client_, &MachineClient::seriesArrived, this, [this](const SeriesBatch& batch) {
+        frames_.clear();
+        for (const service::SeriesSample& s : batch) frames_.push_back(toPlotFrame(s));
+        plots_->appendMany(frames_);
+    });
     splitter->addWidget(left);
     splitter->addWidget(right);
     splitter->setStretchFactor(0, 3);
@@ -73,6 +86,19 @@ OperatePage::OperatePage(MachineClient& client, QWidget* parent)
 }
 
 OperatePage::~OperatePage() = default;
+
+PlotFrame toPlotFrame(const service::SeriesSample& s) {
+    PlotFrame f;
+    f.timeS = s.simTimeS;
+    f.cabinErrorMm = s.cabinErrorMm;
+    f.feedErrorMm = s.feedErrorMm;
+    f.orientationErrorArcmin = s.orientationErrorArcmin;
+    f.tensionsN.fill(std::numeric_limits<float>::quiet_NaN());
+    f.legStrokesM.fill(std::numeric_limits<float>::quiet_NaN());
+    f.thetaDeg = s.thetaDeg;
+    f.plannerMs = s.plannerMs;
+    return f;
+}
 
 void OperatePage::setPathAhead(const Polyline& pointsM) { feeder_->setPathAhead(pointsM); }
 

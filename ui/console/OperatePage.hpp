@@ -4,8 +4,10 @@
 #include <QLabel>
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "core/service/MachineLink.hpp"
+#include "ui/plots/PlotFrame.hpp"
 #include "ui/scene/SceneState.hpp"
 #include "ui/scene/SceneView.hpp"
 
@@ -15,6 +17,10 @@ namespace m3::ui {
 
 class MachineClient;
 class SceneFeeder;
+class PlotsPage;
+
+/// One sample of the machine's series as the live plots take it.
+PlotFrame toPlotFrame(const service::SeriesSample& sample);
 
 class OperatePage : public QWidget {
     Q_OBJECT
@@ -24,6 +30,7 @@ class OperatePage : public QWidget {
     SceneView& sceneView() { return *view_; }
     /// Where the live plots go (the integrator's PlotsPage).
     QVBoxLayout* plotArea() { return plotArea_; }
+    PlotsPage& plots() { return *plots_; }
     /// Draws this path ahead of the feed (an observation's preview).
     void setPathAhead(const Polyline& pointsM);
     /// Whole-window screenshots: the 3D view's widget and its last frame.
@@ -37,6 +44,8 @@ class OperatePage : public QWidget {
     SceneFeeder* feeder_ = nullptr;
     QLabel* readout_ = nullptr;
     QVBoxLayout* plotArea_ = nullptr;
+    PlotsPage* plots_ = nullptr;
+    std::vector<PlotFrame> frames_;
     std::uint64_t pathVersion_ = 0;
 };
 
