@@ -3,6 +3,7 @@
 // Values are SI internally (m, kg, N, s, rad); the YAML file gives degrees where the key says so.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "core/geometry/Pose.hpp"
 
@@ -135,6 +136,39 @@ struct PlannerConfig {
     double cabinTiltFraction = 0.35;   ///< share of the feed's tilt taken by the cabin
 };
 
+/// Commissioning jogs (core/runtime/Jog*): step sizes, speeds, the deadman and the soft-limit
+/// margins the core enforces. Lengths in metres internally (the YAML gives the steps in mm).
+struct JogConfig {
+    /// Increment step sizes per kind (m), ascending: what the console offers; a request may ask
+    /// for any step up to the largest.
+    std::vector<double> cableStepsM{0.00001, 0.0001, 0.001, 0.01};
+    std::vector<double> legStepsM{0.00001, 0.0001, 0.001, 0.01};
+    std::vector<double> cabinStepsM{0.0001, 0.001, 0.01, 0.05};
+    std::vector<double> platformStepsM{0.00001, 0.0001, 0.001, 0.01};
+    /// Fastest jog per kind; a request's speed is a fraction (0, 1] of it.
+    double cableMaxSpeedMPerS = 0.01;
+    double legMaxSpeedMPerS = 0.01;
+    double cabinMaxSpeedMPerS = 0.005;
+    double platformMaxSpeedMPerS = 0.01;
+    /// Acceleration of every jog's time law (ramps of continuous jogs, min-jerk peaks).
+    double cableAccelMPerS2 = 0.01;
+    double legAccelMPerS2 = 0.02;
+    double cabinAccelMPerS2 = 0.005;
+    double platformAccelMPerS2 = 0.02;
+    /// A continuous jog not renewed within this time is stopped by the core.
+    double deadmanS = 0.3;
+    /// Soft limits: the stroke ends less this (legs), the task sphere less this (platform),
+    /// the tension window narrowed by this at both ends (cables, cabin).
+    double legMarginM = 0.002;
+    double platformMarginM = 0.002;
+    double tensionMarginN = 50.0;
+    /// How far ahead of a continuous cable or cabin jog its soft limits are checked when it is
+    /// pressed (the statics along its way); beyond it the jog stops and is pressed again.
+    double continuousRangeM = 0.1;
+    /// Spacing of the checked poses along a continuous cabin jog (planner + statics each).
+    double cabinCheckSpacingM = 0.005;
+};
+
 /// What the supervisor calls a fault beyond the devices' own alarms (core/runtime/SafetyLimits).
 struct SupervisionConfig {
     /// Commanded minus measured cable length, per winch.
@@ -218,6 +252,7 @@ struct Config {
     DevicesConfig devices;
     SkyConfig sky;
     ObservingConfig observing;
+    JogConfig jog;
 
     double cableWeightNPerM() const { return cable.massPerLengthKgPerM * gravityMPerS2; }
     /// Everything the cables carry: cabin plus the whole Stewart platform at home.

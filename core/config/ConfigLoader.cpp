@@ -55,6 +55,9 @@ std::string allowedText(const FieldSpec& spec) {
             return "[x, y, z], each " + each;
         case 2:
             return std::to_string(kCableCount) + " triples [x, y, z], each component " + each;
+        case 4:
+            return "a list of 1 to " + std::to_string(kMaxListLength) +
+                   " ascending numbers, each " + each;
         default:
             if (!spec.choices.empty()) return "one of " + joined(spec.choices);
             return "a non-empty name without control characters";
@@ -196,6 +199,8 @@ class Parser {
                     access.set(config, readVec3(entry->value, entry->keyLine, path, spec));
                 } else if constexpr (std::is_same_v<T, Triples>) {
                     access.set(config, readTriples(entry->value, entry->keyLine, path, spec));
+                } else if constexpr (std::is_same_v<T, NumberList>) {
+                    access.set(config, readList(entry->value, entry->keyLine, path, spec));
                 } else if (spec.choices.empty()) {
                     access.set(config,
                                reader_.text(entry->value, entry->keyLine, path, allowedText(spec)));
@@ -228,6 +233,29 @@ class Parser {
                 readNumber(node[i], lineOf(node[i], line), elementPath, component);
         }
         return v;
+    }
+
+    NumberList readList(const YAML::Node& node, int line, const std::string& path,
+                        const FieldSpec& spec) {
+        if (!node.IsSequence() || node.size() == 0 || node.size() > kMaxListLength) {
+            const std::string got = node.IsSequence() ? std::to_string(node.size()) + " numbers"
+                                                      : std::string(typeName(node));
+            fail(line, path, "expected a list of numbers, got " + got + allowed(allowedText(spec)));
+        }
+        FieldSpec component = spec;
+        component.access = Access<double>{};
+        NumberList out;
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            const std::string elementPath = path + "[" + std::to_string(i) + "]";
+            const int elementLine = lineOf(node[i], line);
+            const double v = readNumber(node[i], elementLine, elementPath, component);
+            if (!out.empty() && !(v > out.back()))
+                fail(elementLine, elementPath,
+                     "not above the previous entry " + formatNumber(out.back()) +
+                         allowed(allowedText(spec)));
+            out.push_back(v);
+        }
+        return out;
     }
 
     Triples readTriples(const YAML::Node& node, int line, const std::string& path,
@@ -385,6 +413,51 @@ class Parser {
                      formatNumber(updatePeriodS) + allowed("≥ " + formatNumber(updatePeriodS)));
         }
 
+        // Jogs: the legs' speed and acceleration within the actuators', the winches' within the
+        // motor's, a tension window left inside the margins, the deadman above two cycles.
+        const JogConfig& jog = config.jog;
+        requireBelow(jog.legMaxSpeedMPerS, "jog.leg_max_speed_m_per_s", s.legMaxSpeedMPerS,
+                     "stewart.leg_max_speed_m_per_s", true);
+        requireBelow(jog.platformMaxSpeedMPerS, "jog.platform_max_speed_m_per_s",
+                     s.legMaxSpeedMPerS, "stewart.leg_max_speed_m_per_s", true);
+        requireBelow(jog.legAccelMPerS2, "jog.leg_accel_m_per_s2", s.legMaxAccelMPerS2,
+                     "stewart.leg_max_accel_m_per_s2", true);
+        requireBelow(jog.platformAccelMPerS2, "jog.platform_accel_m_per_s2", s.legMaxAccelMPerS2,
+                     "stewart.leg_max_accel_m_per_s2", true);
+        const double winchMaxSpeedMPerS =
+            winch.maxMotorRpm / 60.0 / winch.gearRatio * kPi * winch.drumDiameterM;
+        if (jog.cableMaxSpeedMPerS > winchMaxSpeedMPerS ||
+            jog.cabinMaxSpeedMPerS > winchMaxSpeedMPerS) {
+            const std::string path = jog.cableMaxSpeedMPerS > winchMaxSpeedMPerS
+                                         ? "jog.cable_max_speed_m_per_s"
+                                         : "jog.cabin_max_speed_m_per_s";
+            fail(lineOfField(path), path,
+                 "exceeds the winch's cable speed, max_motor_rpm / 60 / gear_ratio x pi x "
+                 "drum_diameter_m = " +
+                     formatNumber(winchMaxSpeedMPerS) +
+                     allowed("≤ " + formatNumber(winchMaxSpeedMPerS)));
+        }
+        if (cable.minTensionN + 2.0 * jog.tensionMarginN >= cable.maxTensionN) {
+            const std::string path = "jog.tension_margin_n";
+            fail(lineOfField(path), path,
+                 formatNumber(jog.tensionMarginN) +
+                     " leaves no tension window: min_tension_N + 2 x margin >= max_tension_N" +
+                     allowed("< " +
+                             formatNumber(0.5 * (cable.maxTensionN - cable.minTensionN))));
+        }
+        if (2.0 * jog.legMarginM >= s.legMaxM - s.legMinM) {
+            const std::string path = "jog.leg_margin_mm";
+            fail(lineOfField(path), path,
+                 formatNumber(1e3 * jog.legMarginM) + " mm leaves no stroke" +
+                     allowed("< " + formatNumber(0.5e3 * (s.legMaxM - s.legMinM))));
+        }
+        if (jog.platformMarginM >= s.taskSphereRadiusM) {
+            const std::string path = "jog.platform_margin_mm";
+            fail(lineOfField(path), path,
+                 formatNumber(1e3 * jog.platformMarginM) + " mm leaves no task sphere" +
+                     allowed("< " + formatNumber(1e3 * s.taskSphereRadiusM)));
+        }
+
         // A watchdog shorter than two control cycles would trip on one late answer.
         const double cycleS = 1.0 / config.tracker.rateHz;
         const struct {
@@ -393,6 +466,11 @@ class Parser {
         } watchdogs[] = {{"devices.cable_drives.watchdog_s", config.devices.cableDrives.watchdogS},
                          {"devices.stewart_controller.watchdog_s", controller.watchdogS},
                          {"devices.pose_tracker.watchdog_s", config.devices.poseTracker.watchdogS}};
+        if (jog.deadmanS < 2.0 * cycleS) {
+            fail(lineOfField("jog.deadman_s"), "jog.deadman_s",
+                 formatNumber(jog.deadmanS) + " is shorter than two control cycles, 2 / rate_hz = " +
+                     formatNumber(2.0 * cycleS) + allowed("≥ " + formatNumber(2.0 * cycleS)));
+        }
         for (const auto& w : watchdogs) {
             if (w.value < 2.0 * cycleS) {
                 fail(lineOfField(w.path), w.path,

@@ -84,6 +84,25 @@ double degreesForExactRadians(double rad) {
             [](Config& c, const Vec3& v) { c.expr = v; } \
     }
 
+// A list given in millimetres, held in metres.
+#define M3_MM_LIST(expr)                                                   \
+    Access<NumberList> {                                                   \
+        [](const Config& c) -> NumberList {                                \
+            NumberList out;                                                \
+            for (const double v : c.expr) out.push_back(v * 1e3);          \
+            return out;                                                    \
+        },                                                                 \
+            [](Config& c, const NumberList& v) {                           \
+                c.expr.clear();                                            \
+                for (const double mm : v) c.expr.push_back(mm * 1e-3);     \
+            }                                                              \
+    }
+#define M3_MM(expr)                                                              \
+    Access<double> {                                                             \
+        [](const Config& c) { return c.expr * 1e3; },                            \
+            [](Config& c, const double& v) { c.expr = v * 1e-3; }                \
+    }
+
 #define M3_TEXT(expr)                                           \
     Access<std::string> {                                       \
         [](const Config& c) -> std::string { return c.expr; },  \
@@ -303,6 +322,41 @@ std::vector<SectionSpec> buildSchema() {
              {"check_spacing_m", M3_NUMBER(observing.checkSpacingM), positiveUpTo(10.0),
               P::Optional},
          }},
+        // Commissioning jogs (core/runtime/Jog*); every field has a default.
+        {"jog",
+         {
+             // From a micrometre (below the legs' 0.6 µm count only by rounding) to a metre.
+             {"cable_steps_mm", M3_MM_LIST(jog.cableStepsM), closed(0.001, 1000.0), P::Optional},
+             {"leg_steps_mm", M3_MM_LIST(jog.legStepsM), closed(0.001, 1000.0), P::Optional},
+             {"cabin_steps_mm", M3_MM_LIST(jog.cabinStepsM), closed(0.001, 1000.0), P::Optional},
+             {"platform_steps_mm", M3_MM_LIST(jog.platformStepsM), closed(0.001, 1000.0),
+              P::Optional},
+             {"cable_max_speed_m_per_s", M3_NUMBER(jog.cableMaxSpeedMPerS), positiveUpTo(10.0),
+              P::Optional},
+             {"leg_max_speed_m_per_s", M3_NUMBER(jog.legMaxSpeedMPerS), positiveUpTo(10.0),
+              P::Optional},
+             {"cabin_max_speed_m_per_s", M3_NUMBER(jog.cabinMaxSpeedMPerS), positiveUpTo(10.0),
+              P::Optional},
+             {"platform_max_speed_m_per_s", M3_NUMBER(jog.platformMaxSpeedMPerS),
+              positiveUpTo(10.0), P::Optional},
+             {"cable_accel_m_per_s2", M3_NUMBER(jog.cableAccelMPerS2), positiveUpTo(100.0),
+              P::Optional},
+             {"leg_accel_m_per_s2", M3_NUMBER(jog.legAccelMPerS2), positiveUpTo(100.0),
+              P::Optional},
+             {"cabin_accel_m_per_s2", M3_NUMBER(jog.cabinAccelMPerS2), positiveUpTo(100.0),
+              P::Optional},
+             {"platform_accel_m_per_s2", M3_NUMBER(jog.platformAccelMPerS2), positiveUpTo(100.0),
+              P::Optional},
+             // Above a 330 Hz cycle's few milliseconds, below what a person would call a stop.
+             {"deadman_s", M3_NUMBER(jog.deadmanS), closed(0.02, 5.0), P::Optional},
+             {"leg_margin_mm", M3_MM(jog.legMarginM), closed(0.0, 100.0), P::Optional},
+             {"platform_margin_mm", M3_MM(jog.platformMarginM), closed(0.0, 100.0), P::Optional},
+             {"tension_margin_n", M3_NUMBER(jog.tensionMarginN), closed(0.0, 1e7), P::Optional},
+             {"continuous_range_m", M3_NUMBER(jog.continuousRangeM), closed(0.001, 10.0),
+              P::Optional},
+             {"cabin_check_spacing_m", M3_NUMBER(jog.cabinCheckSpacingM), closed(0.0005, 1.0),
+              P::Optional},
+         }},
         {"devices.cable_drives",
          {
              {"implementation",
@@ -373,6 +427,8 @@ std::vector<SectionSpec> buildSchema() {
 #undef M3_NUMBER
 #undef M3_VEC3
 #undef M3_TEXT
+#undef M3_MM_LIST
+#undef M3_MM
 #undef M3_PORT
 #undef M3_IMPLEMENTATION
 

@@ -32,6 +32,9 @@ enum class Presence {
 };
 
 using Triples = std::array<Vec3, kCableCount>;
+/// An ascending list of 1 .. kMaxListLength numbers (jog step sizes).
+using NumberList = std::vector<double>;
+inline constexpr std::size_t kMaxListLength = 8;
 
 /// Get/set pair mapping one YAML value onto Config (conversions such as deg -> rad live here).
 template <class T>
@@ -42,7 +45,9 @@ struct Access {
 
 struct FieldSpec {
     const char* key;
-    std::variant<Access<double>, Access<Vec3>, Access<Triples>, Access<std::string>> access;
+    std::variant<Access<double>, Access<Vec3>, Access<Triples>, Access<std::string>,
+                 Access<NumberList>>
+        access;
     Range range;  ///< of the number, or of every component; unused for text
     Presence presence = Presence::Required;
     bool wholeNumber = false;  ///< counts that must be integers

@@ -57,6 +57,13 @@ std::string valueText(const FieldSpec& field, const Config& config, const std::s
             } else if constexpr (std::is_same_v<T, Vec3>) {
                 out += ' ';
                 out += vec3Text(value);
+            } else if constexpr (std::is_same_v<T, NumberList>) {
+                out += " [";
+                for (std::size_t i = 0; i < value.size(); ++i) {
+                    if (i > 0) out += ", ";
+                    out += formatNumber(value[i]);
+                }
+                out += "]";
             } else if constexpr (std::is_same_v<T, Triples>) {
                 for (const Vec3& v : value) {
                     out += '\n';

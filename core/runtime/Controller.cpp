@@ -60,8 +60,13 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
       estimator_(CabinEstimatorSettings::fromConfig(config)),
       monitor_(DeviceMonitorSettings::fromConfig(config, supervisor_.limits())),
       consistency_(supervisor_.limits()),
-      quantisers_(makeQuantisers(cableUnits_)) {
+      quantisers_(makeQuantisers(cableUnits_)),
+      jogLimits_(config, supervisor_.limits().legCommandMarginM) {
     baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
+    // A continuous cabin jog's way: a point every cabin_check_spacing_m over its range, and
+    // those the bisection at its limit adds.
+    jogCabinPoints_.reserve(static_cast<std::size_t>(
+        std::ceil(config.jog.continuousRangeM / config.jog.cabinCheckSpacingM)) + 64);
     lastCycleS_ = clock.nowS();
 }
 
@@ -125,6 +130,8 @@ CommandResult Controller::command(OperatorCommand command) {
         refuse(result.reason);
         return result;
     }
+    // Any mode change cancels a jog.
+    endJog("jog cancelled: the command %s", toString(command), true);
     switch (command) {
         case OperatorCommand::Enable: {
             const devices::Result r = legs_.enable();
@@ -150,6 +157,9 @@ CommandResult Controller::command(OperatorCommand command) {
             if (!drivesHome.ok()) refuse(formatted("home: %s", drivesHome.reason.c_str()));
             homingRequested_ = true;
             haveLegTargets_ = false;
+            legsJogged_ = false;           // homing ends with the platform at home
+            cableReferenceKnown_ = false;  // the encoders' zero moved
+            cableJogOrdered_ = false;
             options_.holdPlatformAfterPath = false;  // homing ends with the platform at home
             for (auto& q : quantisers_) q.reset();
             commandedCoarse_ = 0;
@@ -208,6 +218,8 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
         refuse(result.reason);
         return result;
     }
+    endJog("jog cancelled: %s", "a path was loaded", true);
+    legsJogged_ = false;  // Ready: the platform goes to its home pose
     options_ = options;
     if (worker_) worker_->stop();
     worker_.reset();
@@ -785,7 +797,7 @@ void Controller::cycle() {
                                   : 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
         // Pulses the card has emitted that the shaft has not followed.
         const double lagPulses =
-            plannedThrough_ >= 0
+            plannedThrough_ >= 0 || cableJogOrdered_
                 ? static_cast<double>(issuedPulses_[i] - drivesFeedback_.pendingPulses[i] -
                                       drivesFeedback_.encoderCounts[i])
                 : 0.0;
@@ -809,6 +821,8 @@ void Controller::cycle() {
         if (!verdict.allowWinchMotion) stopWinches();
         if (!verdict.drivesEnabled) disableLegs();
     }
+    superviseJog(now, before, verdict);
+    if (verdict.state == SupervisorState::Homed) cycleCableJog(now, dt);
 
     // Judge and wait: the feed's clock runs only while tracking.
     if (!sync_) snapshot_.cabinTarget.setZero();
@@ -851,8 +865,11 @@ void Controller::cycle() {
         // Positioning move to the home pose after homing: gentle, and smooth at both ends.
         const Vec6& homeLegs = homeLegsM_;
         const Vec6 from = haveLegTargets_ ? lastLegTargetsM_ : measuredLegsM_;
-        const bool holdWhereLeft = options_.holdPlatformAfterPath && haveLegTargets_;
-        if (!verdict.allowLegMotion || holdWhereLeft) {
+        const bool holdWhereLeft =
+            (options_.holdPlatformAfterPath || legsJogged_) && haveLegTargets_;
+        if (verdict.allowLegMotion && state == SupervisorState::Homed && cycleLegJog(now)) {
+            positioning_.clear();  // the jog streamed the legs
+        } else if (!verdict.allowLegMotion || holdWhereLeft) {
             positioning_.clear();
         } else if ((homeLegs - from).cwiseAbs().maxCoeff() > 1e-7 || positioning_.active()) {
             if (!positioning_.active() || positioning_.target() != homeLegs)
@@ -877,6 +894,7 @@ void Controller::cycle() {
     snapshot_.arrivedIndex = arrivedIndex_;
     snapshot_.commandedCoarseIndex = commandedCoarse_;
     snapshot_.latestAlarmSequence = verdict.latestAlarmSequence;
+    fillJogReadout(now);
     lastCycleS_ = now;
     firstCycle_ = false;
     snapshot_.loopUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -

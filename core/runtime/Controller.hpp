@@ -28,6 +28,10 @@
 #include "core/runtime/CabinEstimator.hpp"
 #include "core/runtime/Clock.hpp"
 #include "core/runtime/DeviceMonitor.hpp"
+#include "core/runtime/JogLimits.hpp"
+#include "core/runtime/JogProfile.hpp"
+#include "core/runtime/JogRequest.hpp"
+#include "core/runtime/JogStatus.hpp"
 #include "core/runtime/JudgeAndWait.hpp"
 #include "core/runtime/MacroPlanWorker.hpp"
 #include "core/runtime/PositioningMove.hpp"
@@ -97,6 +101,7 @@ struct ControllerSnapshot {
     double trackerDeviationChangeM = 0.0;
     std::uint64_t latestAlarmSequence = 0;
     bool pathFinished = false;
+    JogStatus jog;  ///< commissioning jogs (ControllerJog.cpp)
 };
 
 class Controller {
@@ -122,6 +127,17 @@ class Controller {
 
     /// One control cycle at clock time now.
     void cycle();
+
+    /// Commissioning jogs (ControllerJog.cpp), only in Homed: validates the request, checks its
+    /// soft limits (planner and statics for cables and the cabin: this call may take
+    /// milliseconds; call it between cycles) and starts it; the cycles then move it. Refused
+    /// with the reason (also in snapshot().jog.reason). A new request replaces a running jog
+    /// of the same kind and axis; another is refused until that one stops.
+    CommandResult jog(const JogRequest& request);
+    /// Keeps a continuous jog alive for another jog.deadman_s; false when none runs.
+    bool jogRenew();
+    /// Ramps the running jog down to rest (released, focus lost) with `reason`.
+    void stopJog(const char* reason);
 
     const ControllerSnapshot& snapshot() const { return snapshot_; }
     /// The plan of coarse point `index` if received and still held (the newest 64).
@@ -184,6 +200,22 @@ class Controller {
     /// The planned cabin pose at the feed's progress: where the cabin should be now.
     Vec6 interpolatedCabinTarget() const;
     void refuse(const SafetyText& reason);
+
+    // Jogs (ControllerJog.cpp).
+    /// Supervises the running jog after the supervisor's check: a state change cancels it at
+    /// once, a new alarm or the deadman ramps it down.
+    void superviseJog(double nowS, SupervisorState before, const SafetyVerdict& verdict);
+    /// Leg and platform jogs: streams this cycle's legs; false when no leg jog runs.
+    bool cycleLegJog(double nowS);
+    /// Cable and cabin jogs: orders this cycle's pulses.
+    void cycleCableJog(double nowS, double cyclePeriodS);
+    void fillJogReadout(double nowS);
+    void endJog(const char* pattern, const char* detail, bool immediate);
+    void setJogReason(const SafetyText& reason);
+    CommandResult refuseJog(const SafetyText& reason);
+    /// Absolute unstretched lengths the winch encoders' zero stands for (established once
+    /// after homing, from the statics at the tracker's cabin); false with the reason.
+    bool ensureCableReference(SafetyText& reason);
 
     Config config_;
     devices::CableDrives& drives_;
@@ -263,6 +295,27 @@ class Controller {
     Vec6 deviation_ = Vec6::Zero();
     Vec6 deviationRate_ = Vec6::Zero();
     bool deviationSeeded_ = false;
+
+    // Jogs.
+    JogLimits jogLimits_;
+    JogProfile jogProfile_;
+    JogRequest jogRequest_;
+    bool jogActive_ = false;
+    double jogRenewS_ = 0.0;
+    std::uint64_t jogAlarmSequence_ = 0;
+    Vec6 jogStartLegsM_ = Vec6::Zero();
+    Vec6 jogStartPose_ = Vec6::Zero();  ///< platform (local) or cabin (global, the model's)
+    std::array<std::int64_t, kCableCount> jogOrderedPulses_{};  ///< by this jog
+    double jogOrderedToS_ = 0.0;
+    double jogLeadS_ = 0.0;
+    SafetyText jogLimitReason_;  ///< what ends a continuous jog's range
+    Vec6 jogCommandedPose_ = Vec6::Zero();  ///< cabin or platform, this cycle
+    std::vector<JogCabinPoint> jogCabinPoints_;  ///< reserved at construction
+    bool legsJogged_ = false;  ///< the legs stay where jogged (no move home) until homing
+    bool cableJogOrdered_ = false;
+    bool cableReferenceKnown_ = false;
+    CableLengths cableZeroM_{};  ///< absolute unstretched lengths at encoder count 0
+    std::array<std::int64_t, kCableCount> jogStartEncoder_{};
 
     PositioningMove positioning_;  ///< to the home pose, in Homed and Ready
     bool homingRequested_ = false;

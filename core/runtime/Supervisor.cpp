@@ -189,6 +189,7 @@ void Supervisor::refuse(CommandResult& result, const char* pattern, ...) {
 }
 
 void Supervisor::enter(SupervisorState next) {
+    if (next != state_) winchJog_ = false;
     state_ = next;
     if (next != SupervisorState::Enabled) homing_ = false;
 }
@@ -791,7 +792,8 @@ bool Supervisor::gatePlatformPose(const Vec6& platformPose, double timeS, GateRe
 bool Supervisor::gateWinchCommand(const devices::PulseCommand& command, double timeS,
                                   SafetyText& reason) {
     static constexpr const char* kPrefix = "winch command refused";
-    if (state_ != SupervisorState::Tracking) {
+    const bool jogging = winchJog_ && state_ == SupervisorState::Homed;
+    if (state_ != SupervisorState::Tracking && !jogging) {
         reason.format("%s: winches may not move (state %s)", kPrefix, toString(state_));
         return false;
     }

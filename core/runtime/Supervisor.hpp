@@ -203,6 +203,11 @@ class Supervisor {
     /// WinchCommandRefused and faults the machine.
     bool gateWinchCommand(const devices::PulseCommand& command, double timeS, SafetyText& reason);
 
+    /// A commissioning cable or cabin jog is running (the controller's): winch commands then
+    /// pass the gate in Homed as well as in Tracking. Cleared on every state change.
+    void setWinchJog(bool active) { winchJog_ = active && state_ == SupervisorState::Homed; }
+    bool winchJog() const { return winchJog_; }
+
     SupervisorState state() const { return state_; }
     /// Homing was commanded and HomingDone has not arrived yet.
     bool homingInProgress() const { return homing_; }
@@ -261,6 +266,7 @@ class Supervisor {
     bool gateSeeded_ = false;
     int gatePassedSinceSeed_ = 0;  ///< commands passed since the last reseed (counts to 2)
     bool gatePassedSinceCheck_ = false;
+    bool winchJog_ = false;  ///< setWinchJog: winch orders allowed in Homed
 };
 
 }  // namespace m3

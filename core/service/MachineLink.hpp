@@ -17,6 +17,8 @@
 #include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
 #include "core/sky/Sky.hpp"
+#include "core/runtime/JogRequest.hpp"
+#include "core/runtime/JogStatus.hpp"
 #include "core/runtime/Supervisor.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 
@@ -36,8 +38,15 @@ enum class QueueAction : std::uint8_t {
 };
 const char* toString(QueueAction action);
 
+/// What a jog command asks (Command::Kind::Jog).
+enum class JogAction : std::uint8_t {
+    Start,  ///< Command::jog (a continuous jog, or an increment)
+    Renew,  ///< keep the running continuous jog alive (at least every jog.deadman_s)
+    Stop,   ///< ramp the running jog down (released, focus lost); Command::reason says why
+};
+
 struct Command {
-    enum class Kind : std::uint8_t { Operator, Queue };
+    enum class Kind : std::uint8_t { Operator, Queue, Jog };
     Kind kind = Kind::Operator;
     OperatorCommand op = OperatorCommand::EStop;
     QueueAction queue = QueueAction::Run;
@@ -60,6 +69,28 @@ struct Command {
     static Command add(const obs::Observation& o) {
         Command out = queueAction(QueueAction::Add);
         out.observation = o;
+        return out;
+    }
+    JogAction jogAction = JogAction::Start;  ///< Kind::Jog
+    JogRequest jog;                          ///< Kind::Jog, Start
+    static Command jogStart(const JogRequest& request) {
+        Command out;
+        out.kind = Kind::Jog;
+        out.jogAction = JogAction::Start;
+        out.jog = request;
+        return out;
+    }
+    static Command jogRenew() {
+        Command out;
+        out.kind = Kind::Jog;
+        out.jogAction = JogAction::Renew;
+        return out;
+    }
+    static Command jogStop(std::string why = "released") {
+        Command out;
+        out.kind = Kind::Jog;
+        out.jogAction = JogAction::Stop;
+        out.reason = std::move(why);
         return out;
     }
 };
@@ -152,6 +183,9 @@ struct ServiceSnapshot {
 
     ServiceLoopTiming timing;
     std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
+    /// Commissioning jogs: active, kind/axis, commanded beside actual, the last refusal or
+    /// stop reason (the controller's JogStatus).
+    JogStatus jog;
 };
 
 /// The service as its clients see it. Every member may be called from any thread, except

@@ -167,6 +167,28 @@ observing:
   slew_accel_m_per_s2: 0.01
   check_spacing_m: 0.5          # estimate: the 50 m model's 5 cm scaled by 10
 
+# Optional section: commissioning jogs (see fast50m.yaml for the meaning of each key).
+jog:
+  cable_steps_mm: [0.1, 1, 10, 100]     # estimate: the 50 m model's scaled by 10
+  leg_steps_mm: [0.01, 0.1, 1, 10]
+  cabin_steps_mm: [1, 10, 100, 500]     # estimate: the 50 m model's scaled by 10
+  platform_steps_mm: [0.1, 1, 10, 100]
+  cable_max_speed_m_per_s: 0.02         # estimate: far below the winches' 0.31 m/s
+  leg_max_speed_m_per_s: 0.01
+  cabin_max_speed_m_per_s: 0.0117       # FAST's sidereal tracking speed, 11.7 mm/s
+  platform_max_speed_m_per_s: 0.01
+  # estimate: gentle against the 0.12-0.2 Hz cabin modes (full speed in several seconds)
+  cable_accel_m_per_s2: 0.002
+  leg_accel_m_per_s2: 0.01
+  cabin_accel_m_per_s2: 0.002
+  platform_accel_m_per_s2: 0.01
+  deadman_s: 0.3
+  leg_margin_mm: 5
+  platform_margin_mm: 20
+  tension_margin_n: 10000               # estimate: 1 % of T_max, a quarter of T_min
+  continuous_range_m: 1.0
+  cabin_check_spacing_m: 0.05
+
 # Optional section: the devices (see fast50m.yaml for the meaning of each key).
 devices:
   cable_drives:

@@ -209,6 +209,44 @@ observing:
   slew_accel_m_per_s2: 0.005
   check_spacing_m: 0.05         # estimate: 5 cm, ten times the 5 mm coarse via-point step
 
+# Optional section: commissioning jogs (the core's Jog*: each cable, each leg, the cabin and the
+# platform in Cartesian axes, only in the homed state). Every key has a default (Config.hpp).
+jog:
+  # Increment steps offered per kind, mm, ascending; a request may ask any step up to the last.
+  # 0.01 mm is about one winch pulse (8.4 µm of cable) and 16 leg counts (0.6 µm each).
+  cable_steps_mm: [0.01, 0.1, 1, 10]
+  leg_steps_mm: [0.01, 0.1, 1, 10]
+  cabin_steps_mm: [0.1, 1, 10, 50]
+  platform_steps_mm: [0.01, 0.1, 1, 10]
+  # Fastest continuous jog per kind, m/s. A request's speed is a fraction (0, 1] of it, any
+  # double: the console maps its control onto the fraction (e.g. squared, so the slow end is
+  # fine); 0.001 of 10 mm/s is 10 µm/s. Far below the winches' 0.35 m/s and the legs' 0.305 m/s:
+  # a commissioning engineer watches the machine, and the cabin's 1.1-12.7 Hz modes stay quiet.
+  cable_max_speed_m_per_s: 0.01
+  leg_max_speed_m_per_s: 0.01
+  cabin_max_speed_m_per_s: 0.005     # the paper's tracking speed
+  platform_max_speed_m_per_s: 0.01
+  # Acceleration of the jogs' time laws, m/s^2 (speed ramps; peaks of the increments' min-jerk
+  # law): full speed in about 0.5-1 s, no velocity step to ring the cabin.
+  cable_accel_m_per_s2: 0.01
+  leg_accel_m_per_s2: 0.02
+  cabin_accel_m_per_s2: 0.005
+  platform_accel_m_per_s2: 0.02
+  # A continuous jog must be renewed by its client at least this often, s, or the core stops
+  # it: a frozen console or a lost connection stops the motion (about 100 cycles at 330 Hz).
+  deadman_s: 0.3
+  # Soft limits, inside the hard ones the supervisor trips at: leg strokes less this (mm, on
+  # top of the supervisor's 1 mm command margin), the 75 mm task sphere less this (mm), the
+  # tension window [200, 5000] N narrowed by this at both ends (N).
+  leg_margin_mm: 2
+  platform_margin_mm: 2
+  tension_margin_n: 50
+  # A continuous cable or cabin jog is checked this far ahead (m) when pressed (statics and
+  # planner along its way, between cycles); it stops there and is pressed again.
+  continuous_range_m: 0.1
+  # Spacing of the planner + statics checks along a continuous cabin jog (m).
+  cabin_check_spacing_m: 0.005
+
 # Optional section: which implementation serves each device (simulator or hardware; the
 # simulators are the default) and the devices' own parameters. Defaults of Config.hpp.
 devices:
