@@ -68,27 +68,57 @@ JogLimits::JogLimits(const Config& config, double legCommandMarginM)
 
 double JogLimits::legReach(const Vec6& startLegsM, int leg, int direction, double maxTravelM,
                            SafetyText& reason) const {
+    // The stroke first (analytic), then the platform the six lengths hold (forward
+    // kinematics): one leg alone tilts it, and its joint cones and task sphere bound that.
     const double start = startLegsM[leg];
     const double room = direction > 0 ? soft_.legMaxM - start : start - soft_.legMinM;
-    if (room < maxTravelM) {
+    double travel = maxTravelM;
+    if (room < travel) {
         reason.format("leg %d soft limit %.5f m (stroke end %.5f m less %.1f mm)", leg + 1,
                       direction > 0 ? soft_.legMaxM : soft_.legMinM,
                       direction > 0 ? config_.stewart.legMaxM : config_.stewart.legMinM,
-                      1e3 * std::abs((direction > 0 ? config_.stewart.legMaxM - soft_.legMaxM
-                                                    : soft_.legMinM - config_.stewart.legMinM)));
-        return std::max(0.0, room);
+                      1e3 * std::abs(direction > 0 ? config_.stewart.legMaxM - soft_.legMaxM
+                                                   : soft_.legMinM - config_.stewart.legMinM));
+        travel = std::max(0.0, room);
+    } else {
+        reason.format("leg %d: the requested travel", leg + 1);
     }
-    reason.format("leg %d: the requested travel", leg + 1);
-    return maxTravelM;
+    const StewartGeometry full = StewartGeometry::fromConfig(config_.stewart);
+    // The platform's own limits only: the stroke is the analytic bound above.
+    StewartGeometry platform = soft_;
+    platform.legMinM = full.legMinM;
+    platform.legMaxM = full.legMaxM;
+    Vec6 seed = config_.stewart.homePose;
+    const auto ok = [&](double s, SafetyText& why) {
+        Vec6 legs = startLegsM;
+        legs[leg] += direction * s;
+        const StewartFkResult fk = forwardKinematics(full, legs, seed);
+        if (fk.status != StewartFkResult::Status::Ok) {
+            why.format("leg %d at %.5f m: no platform pose holds these lengths", leg + 1, legs[leg]);
+            return false;
+        }
+        if (!platformPoseOk(platform, fk.pose, why)) return false;
+        seed = fk.pose;
+        return true;
+    };
+    SafetyText platformWhy;
+    const double reach = search(ok, travel, 0.001, 1e-6, platformWhy, "");
+    if (reach < travel) reason = platformWhy;
+    return reach;
 }
 
 bool JogLimits::platformPoseOk(const Vec6& pose, SafetyText& reason) const {
-    const StewartLimitReport report = checkStewartLimits(soft_, pose);
+    return platformPoseOk(soft_, pose, reason);
+}
+
+bool JogLimits::platformPoseOk(const StewartGeometry& g, const Vec6& pose,
+                               SafetyText& reason) const {
+    const StewartLimitReport report = checkStewartLimits(g, pose);
     if (report.withinLimits) return true;
     if (report.outsideTaskSphere) {
         reason.format("platform %.2f mm from home, outside the soft task sphere of %.2f mm (%.2f "
                       "mm less %.2f mm)",
-                      1e3 * report.taskOffsetM, 1e3 * soft_.taskSphereRadiusM,
+                      1e3 * report.taskOffsetM, 1e3 * g.taskSphereRadiusM,
                       1e3 * config_.stewart.taskSphereRadiusM, 1e3 * config_.jog.platformMarginM);
         return false;
     }
@@ -97,13 +127,13 @@ bool JogLimits::platformPoseOk(const Vec6& pose, SafetyText& reason) const {
         if (bits == 0) continue;
         if (bits & kLegTooShort)
             reason.format("leg %d length %.5f m below the soft limit %.5f m", i + 1,
-                          report.legLengthsM[i], soft_.legMinM);
+                          report.legLengthsM[i], g.legMinM);
         else if (bits & kLegTooLong)
             reason.format("leg %d length %.5f m above the soft limit %.5f m", i + 1,
-                          report.legLengthsM[i], soft_.legMaxM);
+                          report.legLengthsM[i], g.legMaxM);
         else
             reason.format("leg %d joint angle above the limit %.1f deg", i + 1,
-                          radToDeg(soft_.maxJointAngleRad));
+                          radToDeg(g.maxJointAngleRad));
         return false;
     }
     reason.assign("platform pose outside its limits");

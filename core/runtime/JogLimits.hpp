@@ -67,6 +67,8 @@ class JogLimits {
                         SafetyText& reason) const;
     bool cableLengthsOk(const CableLengths& lengthsM, Vec6& seed, SafetyText& reason);
     bool platformPoseOk(const Vec6& pose, SafetyText& reason) const;
+    bool platformPoseOk(const StewartGeometry& geometry, const Vec6& pose,
+                        SafetyText& reason) const;
     bool cabinPointOk(const Vec6& startPose, int axis, double travelM, double& thetaSeed,
                       JogCabinPoint& point, SafetyText& reason);
 
