@@ -375,6 +375,8 @@ void MachineService::executeOnControlThread(Pending& p) {
     CommandResult result;
     if (c.kind == Command::Kind::Operator) {
         result = controller.command(c.op);
+    } else if (c.kind == Command::Kind::Jog) {
+        result = executeJog(controller, c);
     } else {
         switch (c.queue) {
             case QueueAction::Hold:
@@ -396,6 +398,25 @@ void MachineService::executeOnControlThread(Pending& p) {
     if (!result.accepted) reply.reason = result.reason.c_str();
     reply.stateAfter = controller.supervisor().state();
     p.reply.set_value(std::move(reply));
+}
+
+CommandResult MachineService::executeJog(Controller& controller, const Command& c) {
+    CommandResult result;
+    result.before = result.after = controller.supervisor().state();
+    switch (c.jogAction) {
+        case JogAction::Start:
+            return controller.jog(c.jog);
+        case JogAction::Renew:
+            result.accepted = controller.jogRenew();
+            if (!result.accepted) result.reason.assign("jog renew refused: no continuous jog runs");
+            return result;
+        case JogAction::Stop:
+            controller.stopJog(c.reason.empty() ? "released" : c.reason.c_str());
+            result.accepted = true;
+            return result;
+    }
+    result.reason.assign("jog refused: unknown action");
+    return result;
 }
 
 void MachineService::queueLoop() {
@@ -567,6 +588,7 @@ void MachineService::publishSnapshot() {
     s.alarmsTotal = static_cast<std::int64_t>(alarms.size());
     fillTiming(s.timing);
     s.seriesDropped = seriesDropped_.load(std::memory_order_relaxed);
+    s.jog = c.jog;
     snapshots_.publish();
 }
 

@@ -191,6 +191,8 @@ class MachineService final : public MachineLink {
     void setCyclePriority();
     void executeOnControlThread(Pending& pending);
     CommandReply executeQueueEdit(const Command& command);
+    /// Command::Kind::Jog on the control thread (start, renew, stop).
+    static CommandResult executeJog(Controller& controller, const Command& command);
     void sampleSeries();
     void publishSnapshot();
     void fillTiming(ServiceLoopTiming& out) const;

@@ -76,7 +76,13 @@ void JogProfile::update(double timeS) {
     // Speed along the direction of travel (>= 0: a continuous jog never reverses).
     const double speed = std::abs(velocityMPerS_);
     const double room = direction_ > 0 ? hiM_ - positionM_ : positionM_ - loM_;
-    const double brake = std::sqrt(2.0 * accelMPerS2_ * std::max(0.0, room));
+    // The fastest speed at the end of this step from which the room left after it still
+    // suffices to brake at the limit: room - (speed + next) dt / 2 >= next^2 / 2a.
+    const double a = accelMPerS2_;
+    const double left = room - 0.5 * speed * dt;
+    const double brake = left > 0.0
+                             ? -0.5 * a * dt + std::sqrt(0.25 * a * a * dt * dt + 2.0 * a * left)
+                             : 0.0;
     double next = stopping_ ? std::max(0.0, speed - accelMPerS2_ * dt)
                             : std::min(speed + accelMPerS2_ * dt, speedMPerS_);
     if (!stopping_ && speed > speedMPerS_) next = std::max(speedMPerS_, speed - accelMPerS2_ * dt);

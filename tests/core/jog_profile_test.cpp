@@ -43,7 +43,7 @@ TEST(JogProfile, AContinuousJogBrakesToRestExactlyAtItsLimit) {
     EXPECT_FALSE(p.active());
     EXPECT_TRUE(p.atLimit());
     EXPECT_DOUBLE_EQ(p.positionM(), 0.05);
-    EXPECT_LE(maxAccel, 0.02 * 1.6);  // the last cycle's braking rounds up a little
+    EXPECT_LE(maxAccel, 0.02 * 1.05);
 }
 
 TEST(JogProfile, AStoppedJogRampsDownWithinItsBrakingDistance) {
