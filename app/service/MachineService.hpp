@@ -103,6 +103,7 @@ using service::Command;
 using service::CommandReply;
 using service::MachineLink;
 using service::QueueAction;
+using service::JogAction;
 using service::SeriesSample;
 using service::ServiceLoopTiming;
 using service::ServiceSnapshot;

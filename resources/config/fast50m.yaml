@@ -21,6 +21,7 @@
 #      sky.*                           defaults of core/config/Config.hpp (whole section optional);
 #                                      sky.weather optional, but all three of its fields or none
 #      observing.*                     defaults of core/config/Config.hpp (whole section optional)
+#      jog.*                           defaults of core/config/Config.hpp (whole section optional)
 #      plant.*                         defaults of drivers/sim/plant/PlantSettings.hpp
 #  - Each number has an allowed range (masses > 0, 0 < focal_ratio < 1, ...) and the file must
 #    be consistent: min_tension < max_tension ≤ what the winch holds, moving mass < total mass,
