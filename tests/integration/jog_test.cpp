@@ -3,12 +3,14 @@
 // measured on the plant and its devices (encoders, the plant's true cabin and platform).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "core/devices/DeviceUnits.hpp"
 #include "core/stewart/StewartKinematics.hpp"
+#include "tests/core/AllocationCounter.hpp"
 #include "tests/integration/SessionFixture.hpp"
 
 namespace m3 {
@@ -412,6 +414,61 @@ TEST_F(Jog, JoggingIsRefusedOutsideHomed) {
     const CommandResult enabled = controller().jog(JogRequest::increment(JogKind::Cable, 0, 0.001));
     EXPECT_FALSE(enabled.accepted);
     EXPECT_TRUE(contains(enabled.reason, "the machine is enabled")) << enabled.reason.c_str();
+}
+
+TEST_F(Jog, CyclesDuringJogsOfEveryKindDoNotAllocate) {
+    const JogRequest jogs[] = {JogRequest::continuous(JogKind::CabinCartesian, 1, +1, 1.0),
+                               JogRequest::continuous(JogKind::Cable, 3, -1, 1.0),
+                               JogRequest::continuous(JogKind::Leg, 1, -1, 1.0),
+                               JogRequest::continuous(JogKind::PlatformCartesian, 0, +1, 1.0)};
+    for (const JogRequest& request : jogs) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const CommandResult r = controller().jog(request);  // plans: may allocate
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        std::printf("[ measured ] %s continuous jog request (soft-limit checks): %.1f ms\n",
+                    toString(request.kind), ms);
+        ASSERT_TRUE(r.accepted) << r.reason.c_str();
+        std::size_t allocations = 0;
+        for (int k = 0; k < 330; ++k) {
+            if (k % 30 == 0) controller().jogRenew();
+            session->advanceWorldOnePeriod();
+            const std::size_t before = gAllocations;
+            controller().cycle();
+            allocations += gAllocations - before;
+        }
+        EXPECT_TRUE(jog().active) << toString(request.kind) << ": " << jog().reason.c_str();
+        EXPECT_GT(std::abs(jog().travelM), 0.001) << toString(request.kind);
+        EXPECT_EQ(allocations, 0u) << toString(request.kind);
+        controller().stopJog("released");
+        runOut(3.0, 0.5);
+    }
+}
+
+TEST(JogWhileTracking, IsRefusedWithTheState) {
+    const Config config = loadConfig(test::defaultConfigPath());
+    app::ScenarioOptions options;
+    options.scenario = app::Scenario::PaperArc;
+    app::SimSession session(config, sim::loadSimSettings(test::defaultConfigPath()), options);
+    std::string reason;
+    ASSERT_TRUE(session.bringUp(reason)) << reason;
+    ASSERT_TRUE(session.loadScenarioPath(reason)) << reason;
+    const CommandResult ready =
+        session.controller().jog(JogRequest::increment(JogKind::Leg, 0, 0.001));
+    EXPECT_STREQ(ready.reason.c_str(),
+                 "jog refused: the machine is ready; jogs are allowed only when homed");
+    ASSERT_TRUE(session.controller().command(OperatorCommand::Start).accepted);
+    session.advance(12.0);
+    ASSERT_EQ(session.controller().supervisor().state(), SupervisorState::Tracking);
+    const CommandResult r = session.controller().jog(
+        JogRequest::continuous(JogKind::CabinCartesian, 0, +1, 0.5));
+    EXPECT_FALSE(r.accepted);
+    EXPECT_STREQ(r.reason.c_str(),
+                 "jog refused: the machine is tracking; jogs are allowed only when homed");
+    EXPECT_STREQ(session.controller().snapshot().jog.reason.c_str(), r.reason.c_str());
+    session.advance(1.0);
+    EXPECT_EQ(session.controller().supervisor().state(), SupervisorState::Tracking);
 }
 
 }  // namespace
