@@ -103,12 +103,12 @@ using service::Command;
 using service::CommandReply;
 using service::MachineLink;
 using service::QueueAction;
-using service::JogAction;
 using service::SeriesSample;
 using service::ServiceLoopTiming;
 using service::ServiceSnapshot;
 using service::ServiceText;
 using service::kSnapshotAlarms;
+using service::JogAction;
 
 class MachineService final : public MachineLink {
   public:

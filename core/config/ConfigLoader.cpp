@@ -442,8 +442,7 @@ class Parser {
             fail(lineOfField(path), path,
                  formatNumber(jog.tensionMarginN) +
                      " leaves no tension window: min_tension_N + 2 x margin >= max_tension_N" +
-                     allowed("< " +
-                             formatNumber(0.5 * (cable.maxTensionN - cable.minTensionN))));
+                     allowed("< " + formatNumber(0.5 * (cable.maxTensionN - cable.minTensionN))));
         }
         if (2.0 * jog.legMarginM >= s.legMaxM - s.legMinM) {
             const std::string path = "jog.leg_margin_mm";
@@ -468,7 +467,8 @@ class Parser {
                          {"devices.pose_tracker.watchdog_s", config.devices.poseTracker.watchdogS}};
         if (jog.deadmanS < 2.0 * cycleS) {
             fail(lineOfField("jog.deadman_s"), "jog.deadman_s",
-                 formatNumber(jog.deadmanS) + " is shorter than two control cycles, 2 / rate_hz = " +
+                 formatNumber(jog.deadmanS) +
+                     " is shorter than two control cycles, 2 / rate_hz = " +
                      formatNumber(2.0 * cycleS) + allowed("≥ " + formatNumber(2.0 * cycleS)));
         }
         for (const auto& w : watchdogs) {

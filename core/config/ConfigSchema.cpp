@@ -85,22 +85,22 @@ double degreesForExactRadians(double rad) {
     }
 
 // A list given in millimetres, held in metres.
-#define M3_MM_LIST(expr)                                                   \
-    Access<NumberList> {                                                   \
-        [](const Config& c) -> NumberList {                                \
-            NumberList out;                                                \
-            for (const double v : c.expr) out.push_back(v * 1e3);          \
-            return out;                                                    \
-        },                                                                 \
-            [](Config& c, const NumberList& v) {                           \
-                c.expr.clear();                                            \
-                for (const double mm : v) c.expr.push_back(mm * 1e-3);     \
-            }                                                              \
+#define M3_MM_LIST(expr)                                               \
+    Access<NumberList> {                                               \
+        [](const Config& c) -> NumberList {                            \
+            NumberList out;                                            \
+            for (const double v : c.expr) out.push_back(v * 1e3);      \
+            return out;                                                \
+        },                                                             \
+            [](Config& c, const NumberList& v) {                       \
+                c.expr.clear();                                        \
+                for (const double mm : v) c.expr.push_back(mm * 1e-3); \
+            }                                                          \
     }
-#define M3_MM(expr)                                                              \
-    Access<double> {                                                             \
-        [](const Config& c) { return c.expr * 1e3; },                            \
-            [](Config& c, const double& v) { c.expr = v * 1e-3; }                \
+#define M3_MM(expr)                                               \
+    Access<double> {                                              \
+        [](const Config& c) { return c.expr * 1e3; },             \
+            [](Config& c, const double& v) { c.expr = v * 1e-3; } \
     }
 
 #define M3_TEXT(expr)                                           \

@@ -65,8 +65,9 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
     baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
     // A continuous cabin jog's way: a point every cabin_check_spacing_m over its range, and
     // those the bisection at its limit adds.
-    jogCabinPoints_.reserve(static_cast<std::size_t>(
-        std::ceil(config.jog.continuousRangeM / config.jog.cabinCheckSpacingM)) + 64);
+    jogCabinPoints_.reserve(static_cast<std::size_t>(std::ceil(config.jog.continuousRangeM /
+                                                               config.jog.cabinCheckSpacingM)) +
+                            64);
     lastCycleS_ = clock.nowS();
 }
 

@@ -308,8 +308,8 @@ class Controller {
     std::array<std::int64_t, kCableCount> jogOrderedPulses_{};  ///< by this jog
     double jogOrderedToS_ = 0.0;
     double jogLeadS_ = 0.0;
-    SafetyText jogLimitReason_;  ///< what ends a continuous jog's range
-    Vec6 jogCommandedPose_ = Vec6::Zero();  ///< cabin or platform, this cycle
+    SafetyText jogLimitReason_;                  ///< what ends a continuous jog's range
+    Vec6 jogCommandedPose_ = Vec6::Zero();       ///< cabin or platform, this cycle
     std::vector<JogCabinPoint> jogCabinPoints_;  ///< reserved at construction
     bool legsJogged_ = false;  ///< the legs stay where jogged (no move home) until homing
     bool cableJogOrdered_ = false;

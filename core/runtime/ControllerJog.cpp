@@ -37,8 +37,9 @@ bool Controller::ensureCableReference(SafetyText& reason) {
     if (cableReferenceKnown_) return true;
     CabinPrediction prediction;
     if (!estimator_.predict(clock_.nowS(), prediction)) {
-        reason.assign("the cabin's pose is not known (no tracker data): the cable lengths' "
-                      "reference needs it");
+        reason.assign(
+            "the cabin's pose is not known (no tracker data): the cable lengths' "
+            "reference needs it");
         return false;
     }
     CableLengths lengths{};
@@ -104,8 +105,8 @@ CommandResult Controller::jog(const JogRequest& request) {
             return refuseJog(reason);
         }
         for (int i = 0; i < kCableCount; ++i)
-            startLengths[i] =
-                cableZeroM_[i] + cableUnits_.metresFromPulses(static_cast<double>(issuedPulses_[i]));
+            startLengths[i] = cableZeroM_[i] +
+                              cableUnits_.metresFromPulses(static_cast<double>(issuedPulses_[i]));
         Transform cabin = Transform::Identity();
         if (!measuredCabin(cabin)) {
             reason.format("jog refused: %s: the cabin's pose is not known (no tracker data)",
@@ -120,9 +121,9 @@ CommandResult Controller::jog(const JogRequest& request) {
     Vec6 startPose = Vec6::Zero();
     switch (request.kind) {
         case JogKind::Leg:
-            reach = jogLimits_.legReach(startLegs, request.axis, direction,
-                                        continuous ? stewart_.legMaxM - stewart_.legMinM : stepM,
-                                        why);
+            reach =
+                jogLimits_.legReach(startLegs, request.axis, direction,
+                                    continuous ? stewart_.legMaxM - stewart_.legMinM : stepM, why);
             break;
         case JogKind::PlatformCartesian: {
             const StewartFkResult fk = forwardKinematics(stewart_, startLegs, homePose());
@@ -295,7 +296,8 @@ void Controller::cycleCableJog(double nowS, double /*cyclePeriodS*/) {
         // The commanded cabin: the start pose moved along the way (theta as planned).
         jogCommandedPose_ = jogStartPose_;
         jogCommandedPose_[jogRequest_.axis] += p;
-        jogCommandedPose_[5] = jogStartPose_[5] + (p0.cabinPose[5] - jogCabinPoints_.front().cabinPose[5]) +
+        jogCommandedPose_[5] = jogStartPose_[5] +
+                               (p0.cabinPose[5] - jogCabinPoints_.front().cabinPose[5]) +
                                f * (p1.cabinPose[5] - p0.cabinPose[5]);
     }
     std::array<std::int64_t, kCableCount> pulses{};
@@ -392,7 +394,8 @@ void Controller::fillJogReadout(double /*nowS*/) {
         }
         case JogKind::PlatformCartesian: {
             s.commanded = jogCommandedPose_;
-            const StewartFkResult fk = forwardKinematics(stewart_, measuredLegsM_, jogCommandedPose_);
+            const StewartFkResult fk =
+                forwardKinematics(stewart_, measuredLegsM_, jogCommandedPose_);
             if (fk.status == StewartFkResult::Status::Ok) s.actual = fk.pose;
             break;
         }

@@ -94,7 +94,8 @@ double JogLimits::legReach(const Vec6& startLegsM, int leg, int direction, doubl
         legs[leg] += direction * s;
         const StewartFkResult fk = forwardKinematics(full, legs, seed);
         if (fk.status != StewartFkResult::Status::Ok) {
-            why.format("leg %d at %.5f m: no platform pose holds these lengths", leg + 1, legs[leg]);
+            why.format("leg %d at %.5f m: no platform pose holds these lengths", leg + 1,
+                       legs[leg]);
             return false;
         }
         if (!platformPoseOk(platform, fk.pose, why)) return false;
@@ -116,10 +117,11 @@ bool JogLimits::platformPoseOk(const StewartGeometry& g, const Vec6& pose,
     const StewartLimitReport report = checkStewartLimits(g, pose);
     if (report.withinLimits) return true;
     if (report.outsideTaskSphere) {
-        reason.format("platform %.2f mm from home, outside the soft task sphere of %.2f mm (%.2f "
-                      "mm less %.2f mm)",
-                      1e3 * report.taskOffsetM, 1e3 * g.taskSphereRadiusM,
-                      1e3 * config_.stewart.taskSphereRadiusM, 1e3 * config_.jog.platformMarginM);
+        reason.format(
+            "platform %.2f mm from home, outside the soft task sphere of %.2f mm (%.2f "
+            "mm less %.2f mm)",
+            1e3 * report.taskOffsetM, 1e3 * g.taskSphereRadiusM,
+            1e3 * config_.stewart.taskSphereRadiusM, 1e3 * config_.jog.platformMarginM);
         return false;
     }
     for (int i = 0; i < kLegCount; ++i) {
@@ -140,8 +142,8 @@ bool JogLimits::platformPoseOk(const StewartGeometry& g, const Vec6& pose,
     return false;
 }
 
-double JogLimits::platformReach(const Vec6& startPose, int axis, int direction,
-                                double maxTravelM, SafetyText& reason) const {
+double JogLimits::platformReach(const Vec6& startPose, int axis, int direction, double maxTravelM,
+                                SafetyText& reason) const {
     const auto ok = [&](double s, SafetyText& why) {
         Vec6 pose = startPose;
         pose[axis] += direction * s;
@@ -155,17 +157,17 @@ bool JogLimits::tensionsInside(const std::array<CableState, kCableCount>& cables
     for (int i = 0; i < kCableCount; ++i) {
         const double t = cables[i].tensionCabinN;
         if (t < minTensionN_) {
-            reason.format("cable %d tension %.1f N below the soft limit %.1f N (minimum %.1f N + "
-                          "margin %.1f N)",
-                          i + 1, t, minTensionN_, config_.cable.minTensionN,
-                          config_.jog.tensionMarginN);
+            reason.format(
+                "cable %d tension %.1f N below the soft limit %.1f N (minimum %.1f N + "
+                "margin %.1f N)",
+                i + 1, t, minTensionN_, config_.cable.minTensionN, config_.jog.tensionMarginN);
             return false;
         }
         if (t > maxTensionN_) {
-            reason.format("cable %d tension %.1f N above the soft limit %.1f N (maximum %.1f N - "
-                          "margin %.1f N)",
-                          i + 1, t, maxTensionN_, config_.cable.maxTensionN,
-                          config_.jog.tensionMarginN);
+            reason.format(
+                "cable %d tension %.1f N above the soft limit %.1f N (maximum %.1f N - "
+                "margin %.1f N)",
+                i + 1, t, maxTensionN_, config_.cable.maxTensionN, config_.jog.tensionMarginN);
             return false;
         }
     }
@@ -184,8 +186,7 @@ bool JogLimits::cabinForLengths(const CableLengths& lengthsM, const Vec6& seedPo
     return true;
 }
 
-bool JogLimits::lengthsForPose(const Vec6& pose, CableLengths& lengthsM,
-                               SafetyText& reason) const {
+bool JogLimits::lengthsForPose(const Vec6& pose, CableLengths& lengthsM, SafetyText& reason) const {
     const StaticsResult r = statics_.solve(pose);
     if (r.status != StaticsStatus::Ok) {
         reason.format("no statics at the cabin's pose (%s)", toString(r.status));
@@ -213,8 +214,8 @@ bool JogLimits::cableLengthsOk(const CableLengths& lengthsM, Vec6& seed, SafetyT
 }
 
 double JogLimits::cableReach(const CableLengths& startLengthsM, const Vec6& seedPose, int cable,
-                             int direction, double maxTravelM, double spacingM,
-                             SafetyText& reason, Vec6& startPose) {
+                             int direction, double maxTravelM, double spacingM, SafetyText& reason,
+                             Vec6& startPose) {
     Vec6 seed = seedPose;
     if (!cableLengthsOk(startLengthsM, seed, reason)) {
         SafetyText why = reason;

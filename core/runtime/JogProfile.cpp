@@ -21,8 +21,8 @@ void JogProfile::startIncrement(double distanceM, double maxSpeedMPerS, double m
                                 double startS) {
     clear();
     const double d = std::abs(distanceM);
-    durationS_ = std::max({kPeakSpeed * d / maxSpeedMPerS, std::sqrt(kPeakAccel * d / maxAccelMPerS2),
-                           1e-3});
+    durationS_ = std::max(
+        {kPeakSpeed * d / maxSpeedMPerS, std::sqrt(kPeakAccel * d / maxAccelMPerS2), 1e-3});
     incremental_ = true;
     distanceM_ = distanceM;
     accelMPerS2_ = maxAccelMPerS2;
@@ -80,9 +80,8 @@ void JogProfile::update(double timeS) {
     // suffices to brake at the limit: room - (speed + next) dt / 2 >= next^2 / 2a.
     const double a = accelMPerS2_;
     const double left = room - 0.5 * speed * dt;
-    const double brake = left > 0.0
-                             ? -0.5 * a * dt + std::sqrt(0.25 * a * a * dt * dt + 2.0 * a * left)
-                             : 0.0;
+    const double brake =
+        left > 0.0 ? -0.5 * a * dt + std::sqrt(0.25 * a * a * dt * dt + 2.0 * a * left) : 0.0;
     double next = stopping_ ? std::max(0.0, speed - accelMPerS2_ * dt)
                             : std::min(speed + accelMPerS2_ * dt, speedMPerS_);
     if (!stopping_ && speed > speedMPerS_) next = std::max(speedMPerS_, speed - accelMPerS2_ * dt);

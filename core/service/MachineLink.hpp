@@ -17,9 +17,9 @@
 #include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
 #include "core/sky/Sky.hpp"
+#include "core/runtime/Supervisor.hpp"
 #include "core/runtime/JogRequest.hpp"
 #include "core/runtime/JogStatus.hpp"
-#include "core/runtime/Supervisor.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 
 namespace m3::service {

@@ -417,9 +417,8 @@ TEST(ConfigValidation, EveryPhysicalFieldOfTheDefaultFileIsRequired) {
     for (const FieldLine& f : fields) {
         // Documented as optional in the file's header; anchors_m's value is a block list.
         if (f.section == "planner" || f.section == "supervision" || f.section == "sky" ||
-            f.section == "jog" ||
-            f.section == "observing" || f.key == "gravity_m_s2" || f.key == "anchors_m" ||
-            f.key == "x_axis_azimuth_deg")
+            f.section == "jog" || f.section == "observing" || f.key == "gravity_m_s2" ||
+            f.key == "anchors_m" || f.key == "x_axis_azimuth_deg")
             continue;
         const std::string path = f.section.empty() ? f.key : f.section + "." + f.key;
         std::vector<std::string> lines = splitLines(text);

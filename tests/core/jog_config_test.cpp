@@ -72,7 +72,8 @@ TEST(JogConfig, TheShippedFilesGiveTheirJogSections) {
 TEST(JogConfig, BadEntriesAreRefusedWithFileLineFieldAndRange) {
     int line = 0;
     {
-        const ConfigError e = errorOf(withJogLine("  leg_steps_mm:", "  leg_steps_mm: [1, 0.1]", line));
+        const ConfigError e =
+            errorOf(withJogLine("  leg_steps_mm:", "  leg_steps_mm: [1, 0.1]", line));
         EXPECT_EQ(e.line(), line);
         EXPECT_EQ(e.field(), "jog.leg_steps_mm[1]");
         EXPECT_NE(std::string(e.what()).find("not above the previous entry 1"), std::string::npos)
@@ -81,7 +82,8 @@ TEST(JogConfig, BadEntriesAreRefusedWithFileLineFieldAndRange) {
         EXPECT_NE(std::string(e.what()).find("fast50m.yaml:"), std::string::npos) << e.what();
     }
     {
-        const ConfigError e = errorOf(withJogLine("  cable_steps_mm:", "  cable_steps_mm: []", line));
+        const ConfigError e =
+            errorOf(withJogLine("  cable_steps_mm:", "  cable_steps_mm: []", line));
         EXPECT_EQ(e.line(), line);
         EXPECT_EQ(e.field(), "jog.cable_steps_mm");
     }
@@ -98,8 +100,8 @@ TEST(JogConfig, BadEntriesAreRefusedWithFileLineFieldAndRange) {
         EXPECT_NE(std::string(e.what()).find("≥ 0.02 and ≤ 5"), std::string::npos) << e.what();
     }
     {
-        const ConfigError e = errorOf(
-            withJogLine("  leg_max_speed_m_per_s:", "  leg_max_speed_m_per_s: 0.5", line));
+        const ConfigError e =
+            errorOf(withJogLine("  leg_max_speed_m_per_s:", "  leg_max_speed_m_per_s: 0.5", line));
         EXPECT_EQ(e.field(), "jog.leg_max_speed_m_per_s");
         EXPECT_EQ(e.line(), line);
         EXPECT_NE(std::string(e.what()).find("stewart.leg_max_speed_m_per_s"), std::string::npos);

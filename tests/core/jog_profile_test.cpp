@@ -67,8 +67,8 @@ TEST(JogRequestValidation, RefusesWithReasons) {
     EXPECT_STREQ(why.c_str(),
                  "jog refused: cable 6 step -10.0001 mm outside 0 < |step| <= 10 mm "
                  "(jog.cable_steps_mm)");
-    EXPECT_FALSE(validateJogRequest(JogRequest::continuous(JogKind::PlatformCartesian, 1, 1, -0.1),
-                                    c, why));
+    EXPECT_FALSE(
+        validateJogRequest(JogRequest::continuous(JogKind::PlatformCartesian, 1, 1, -0.1), c, why));
     EXPECT_STREQ(why.c_str(),
                  "jog refused: platform y speed fraction -0.1 outside (0, 1] of 0.0100 m/s");
     EXPECT_TRUE(validateJogRequest(JogRequest::continuous(JogKind::Leg, 0, -1, 1e-6), c, why));

@@ -65,10 +65,9 @@ TEST(JogService, PressRenewSilenceStepAndRefusalThroughTheService) {
     EXPECT_NE(bad.reason.find("axis 7 out of range"), std::string::npos) << bad.reason;
 
     // Press: a continuous jog renewed every 0.1 s for 1 s of wall time.
-    const app::CommandReply press = service
-                                        .submit(app::Command::jogStart(
-                                            JogRequest::continuous(JogKind::Leg, 0, +1, 1.0)))
-                                        .get();
+    const app::CommandReply press =
+        service.submit(app::Command::jogStart(JogRequest::continuous(JogKind::Leg, 0, +1, 1.0)))
+            .get();
     ASSERT_TRUE(press.accepted) << press.reason;
     for (int k = 0; k < 10; ++k) {
         std::this_thread::sleep_for(100ms);
@@ -106,17 +105,19 @@ TEST(JogService, PressRenewSilenceStepAndRefusalThroughTheService) {
     EXPECT_NEAR(s.jog.actual[0] - before, 0.0001, 3e-6);
 
     // A mode change cancels: a jog, then disable.
-    ASSERT_TRUE(service
-                    .submit(app::Command::jogStart(
-                        JogRequest::continuous(JogKind::Leg, 0, -1, 0.5)))
-                    .get()
-                    .accepted);
+    ASSERT_TRUE(
+        service.submit(app::Command::jogStart(JogRequest::continuous(JogKind::Leg, 0, -1, 0.5)))
+            .get()
+            .accepted);
     const app::CommandReply off =
         service.submit(app::Command::operatorCommand(OperatorCommand::Disable)).get();
     EXPECT_TRUE(off.accepted) << off.reason;
-    ASSERT_TRUE(waitFor(service, 1.0, [](const app::ServiceSnapshot& x) {
-        return !x.jog.active && x.state == SupervisorState::Disabled;
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        service, 1.0,
+        [](const app::ServiceSnapshot& x) {
+            return !x.jog.active && x.state == SupervisorState::Disabled;
+        },
+        &s));
     EXPECT_NE(std::string(s.jog.reason.c_str()).find("cancelled"), std::string::npos);
     const app::CommandReply refused =
         service.submit(app::Command::jogStart(JogRequest::increment(JogKind::Leg, 0, 0.001))).get();

@@ -170,8 +170,7 @@ TEST_F(Jog, PlatformIncrementMovesTheTruePlatformByTheStep) {
 
 TEST_F(Jog, ContinuousMovesWhileRenewedAndTheDeadmanStopsIt) {
     const Vec6 start = legEncodersM();
-    const CommandResult r =
-        controller().jog(JogRequest::continuous(JogKind::Leg, 0, +1, 1.0));
+    const CommandResult r = controller().jog(JogRequest::continuous(JogKind::Leg, 0, +1, 1.0));
     ASSERT_TRUE(r.accepted) << r.reason.c_str();
     holdFor(2.0);
     const double atLastRenew = legEncodersM()[0];
@@ -181,10 +180,12 @@ TEST_F(Jog, ContinuousMovesWhileRenewedAndTheDeadmanStopsIt) {
     runOut(3.0, 1.0);
     const double after = legEncodersM()[0] - atLastRenew;
     const double v = config.jog.legMaxSpeedMPerS;
-    const double bound = v * (config.jog.deadmanS + 0.1) + v * v / (2.0 * config.jog.legAccelMPerS2);
-    std::printf("[ measured ] leg continuous at %.1f mm/s: %.3f mm after the last renewal "
-                "(bound %.3f mm)\n",
-                1e3 * v, 1e3 * after, 1e3 * bound);
+    const double bound =
+        v * (config.jog.deadmanS + 0.1) + v * v / (2.0 * config.jog.legAccelMPerS2);
+    std::printf(
+        "[ measured ] leg continuous at %.1f mm/s: %.3f mm after the last renewal "
+        "(bound %.3f mm)\n",
+        1e3 * v, 1e3 * after, 1e3 * bound);
     EXPECT_LE(after, bound);
     EXPECT_TRUE(contains(jog().reason, "not renewed")) << jog().reason.c_str();
     // And stays stopped.
@@ -461,8 +462,8 @@ TEST(JogWhileTracking, IsRefusedWithTheState) {
     ASSERT_TRUE(session.controller().command(OperatorCommand::Start).accepted);
     session.advance(12.0);
     ASSERT_EQ(session.controller().supervisor().state(), SupervisorState::Tracking);
-    const CommandResult r = session.controller().jog(
-        JogRequest::continuous(JogKind::CabinCartesian, 0, +1, 0.5));
+    const CommandResult r =
+        session.controller().jog(JogRequest::continuous(JogKind::CabinCartesian, 0, +1, 0.5));
     EXPECT_FALSE(r.accepted);
     EXPECT_STREQ(r.reason.c_str(),
                  "jog refused: the machine is tracking; jogs are allowed only when homed");
