@@ -131,8 +131,10 @@ class Controller {
     /// Commissioning jogs (ControllerJog.cpp), only in Homed: validates the request, checks its
     /// soft limits (planner and statics for cables and the cabin: this call may take
     /// milliseconds; call it between cycles) and starts it; the cycles then move it. Refused
-    /// with the reason (also in snapshot().jog.reason). A new request replaces a running jog
-    /// of the same kind and axis; another is refused until that one stops.
+    /// with the reason (also in snapshot().jog.reason). The same continuous request again
+    /// (same kind, axis, direction) renews the running jog and sets its speed (the jog-speed
+    /// control while held; key auto-repeat is a renewal); another is refused until that one
+    /// stops.
     CommandResult jog(const JogRequest& request);
     /// Keeps a continuous jog alive for another jog.deadman_s; false when none runs.
     bool jogRenew();

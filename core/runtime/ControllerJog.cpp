@@ -79,7 +79,8 @@ CommandResult Controller::jog(const JogRequest& request) {
                           running.c_str());
             return refuseJog(reason);
         }
-        jogRenewS_ = now;  // the same press again: a renewal
+        jogRenewS_ = now;  // the same press again: a renewal, at the speed it now asks
+        jogProfile_.setSpeed(request.speedFraction * jogMaxSpeed(config_.jog, request.kind));
         CommandResult result;
         result.accepted = true;
         result.before = result.after = state;

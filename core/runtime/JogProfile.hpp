@@ -20,6 +20,10 @@ class JogProfile {
     void update(double timeS);
     /// Ramps down to rest at the acceleration limit (an increment too, from its present speed).
     void stop();
+    /// A continuous jog's new set speed (> 0), reached at the acceleration limit.
+    void setSpeed(double speedMPerS) {
+        if (active_ && !incremental_ && !stopping_ && speedMPerS > 0.0) speedMPerS_ = speedMPerS;
+    }
 
     bool active() const { return active_; }
     bool stopping() const { return stopping_; }

@@ -59,6 +59,24 @@ TEST(JogProfile, AStoppedJogRampsDownWithinItsBrakingDistance) {
     EXPECT_FALSE(p.atLimit());
 }
 
+TEST(JogProfile, ANewSetSpeedIsReachedAtTheAccelerationLimit) {
+    JogProfile p;
+    p.startContinuous(+1, 0.01, 0.02, 0.0, 10.0, 0.0);
+    double t = 0.0;
+    for (; t < 1.0; t += kDt) p.update(t);
+    EXPECT_NEAR(p.velocityMPerS(), 0.01, 1e-12);
+    p.setSpeed(0.0001);  // the slow end: 0.1 mm/s
+    double previousV = p.velocityMPerS(), maxDv = 0.0;
+    for (const double end = t + 1.0; t < end; t += kDt) {
+        p.update(t);
+        maxDv = std::max(maxDv, std::abs(p.velocityMPerS() - previousV));
+        previousV = p.velocityMPerS();
+    }
+    EXPECT_NEAR(p.velocityMPerS(), 0.0001, 1e-12);
+    EXPECT_LE(maxDv, 0.02 * kDt * 1.01);
+    EXPECT_TRUE(p.active());
+}
+
 TEST(JogRequestValidation, RefusesWithReasons) {
     const JogConfig c;
     SafetyText why;

@@ -194,6 +194,31 @@ TEST_F(Jog, ContinuousMovesWhileRenewedAndTheDeadmanStopsIt) {
     EXPECT_NEAR(legEncodersM()[0], stopped, 2e-6);
 }
 
+TEST_F(Jog, TheSamePressAgainRenewsAndSetsTheSpeed) {
+    const JogRequest fast = JogRequest::continuous(JogKind::Leg, 2, -1, 1.0);
+    ASSERT_TRUE(controller().jog(fast).accepted);
+    holdFor(1.0);
+    EXPECT_NEAR(jog().speedMPerS, -config.jog.legMaxSpeedMPerS, 1e-9);
+    // The slow end of the speed control: 1 % of 10 mm/s; repeated as a key's auto-repeat.
+    const JogRequest slow = JogRequest::continuous(JogKind::Leg, 2, -1, 0.01);
+    for (int k = 0; k < 10; ++k) {
+        EXPECT_TRUE(controller().jog(slow).accepted);
+        session->advance(0.1);
+    }
+    EXPECT_TRUE(jog().active);
+    EXPECT_NEAR(jog().speedMPerS, -0.0001, 1e-9);
+    const double a = legEncodersM()[2];
+    for (int k = 0; k < 10; ++k) {
+        EXPECT_TRUE(controller().jog(slow).accepted);
+        session->advance(0.1);
+    }
+    EXPECT_NEAR(legEncodersM()[2] - a, -0.0001, 3e-6);  // 0.1 mm in 1 s
+    // Another axis while it moves is refused.
+    const CommandResult other = controller().jog(JogRequest::increment(JogKind::Leg, 0, 0.001));
+    EXPECT_FALSE(other.accepted);
+    EXPECT_TRUE(contains(other.reason, "leg 3 is still moving")) << other.reason.c_str();
+}
+
 TEST_F(Jog, ReleaseStopsAContinuousJogWithinItsRamp) {
     ASSERT_TRUE(controller().jog(JogRequest::continuous(JogKind::Leg, 3, -1, 0.5)).accepted);
     holdFor(1.5);
