@@ -66,3 +66,9 @@ add_library(m3_ui_plots STATIC plots/LivePlot.cpp plots/LivePlot.hpp plots/Plots
 set_target_properties(m3_ui_plots PROPERTIES AUTOMOC ON)
 target_link_libraries(m3_ui_plots PUBLIC m3_ui_plots_store Qt6::Widgets
                                          QCustomPlotQt6::QCustomPlotQt6 PRIVATE m3_warnings)
+
+# Jogging for commissioning staff (its own mode; the core enforces the soft limits).
+add_library(m3_ui_jog STATIC jog/JogPage.cpp jog/JogPage.hpp)
+set_target_properties(m3_ui_jog PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_jog PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_jog PUBLIC m3_ui_console core Qt6::Widgets PRIVATE m3_warnings)

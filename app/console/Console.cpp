@@ -5,6 +5,7 @@
 
 #include "core/config/ConfigLoader.hpp"
 #include "ui/console/SettingsPage.hpp"
+#include "ui/jog/JogPage.hpp"
 #include "ui/replay/ReplayPage.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 
@@ -44,6 +45,7 @@ Console::Console(const ConsoleOptions& options) {
             .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
             .arg(options.seed)
             .arg(QString::fromStdString(options.dataDir));
+    window_->addPage(QStringLiteral("jog"), new ui::JogPage(*client_), QObject::tr("Jog"));
     window_->addPage(QStringLiteral("replay"), new ui::ReplayPage(), QObject::tr("Replay"));
     window_->addPage(QStringLiteral("settings"), new ui::SettingsPage(about),
                      QObject::tr("Settings"));
