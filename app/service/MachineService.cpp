@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "core/geometry/Pose.hpp"
@@ -80,7 +82,7 @@ struct MachineService::Histogram {
 
 MachineService::MachineService(const Config& config, const sim::SimSettings& settings,
                                const MachineServiceOptions& options)
-    : config_(config), options_(options) {
+    : config_(config), options_(options), legUnits_(config.stewart) {
     options_.session.scenario = Scenario::Observations;
     options_.session.realTime = false;  // the service paces the loop itself
     sky_ = std::make_unique<sky::SkyModel>(config_);
@@ -104,6 +106,7 @@ MachineService::MachineService(const Config& config, const sim::SimSettings& set
     compute_ = std::make_unique<Histogram>(1e-6, 20000);  // to 20 ms
     ticks_ = std::make_unique<Histogram>(1e-5, 20000);    // to 200 ms
     between_ = std::make_unique<Histogram>(1e-6, 50000);  // to 50 ms
+    alarmTable_ = std::make_unique<std::array<AlarmEntry, kAlarmKeep>>();
 }
 
 MachineService::~MachineService() {
@@ -375,6 +378,10 @@ void MachineService::executeOnControlThread(Pending& p) {
     CommandResult result;
     if (c.kind == Command::Kind::Operator) {
         result = controller.command(c.op);
+    } else if (c.kind == Command::Kind::Simulation) {
+        result = executeSimulation(c);
+    } else if (c.kind == Command::Kind::Alarm) {
+        result = executeAlarm(c);
     } else {
         switch (c.queue) {
             case QueueAction::Hold:
@@ -500,6 +507,20 @@ void MachineService::sampleSeries() {
         out.thetaDeg = static_cast<float>(plan->thetaRad * kRadToDeg);
         out.plannerMs = static_cast<float>(plan->planMs);
     }
+    // The status page's per-cycle figures: the controller's tensions, the measured legs.
+    const CoarsePlan* current = controller.planAt(std::max(0, s.sync.coarseIndex));
+    const double midTension = 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
+    readStatusDevices();
+    const bool legsKnown =
+        legsAnswered_ && legsFeedback_.homing == devices::HomingState::Homed;
+    for (int i = 0; i < kCableCount; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        out.tensionsN[k] =
+            static_cast<float>(current != nullptr ? current->tensionCabinN[k] : midTension);
+        out.legStrokesM[k] =
+            legsKnown ? static_cast<float>(legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]))
+                      : std::numeric_limits<float>::quiet_NaN();
+    }
     if (!series_.tryPush(out)) seriesDropped_.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -567,7 +588,309 @@ void MachineService::publishSnapshot() {
     s.alarmsTotal = static_cast<std::int64_t>(alarms.size());
     fillTiming(s.timing);
     s.seriesDropped = seriesDropped_.load(std::memory_order_relaxed);
+    fillStatus(s);
     snapshots_.publish();
+}
+
+// --- Status page --------------------------------------------------------------------------
+
+sim::FaultSpec toFaultSpec(const SimFault& f, double nowS) {
+    sim::FaultSpec spec;
+    spec.device = static_cast<sim::FaultDevice>(f.device);
+    spec.mode = static_cast<sim::FaultMode>(f.mode);
+    spec.channel = f.channel;
+    spec.startS = nowS + f.startAfterS;
+    spec.durationS = f.durationS;
+    spec.garbage = static_cast<sim::GarbageKind>(f.garbage);
+    spec.bias = f.bias;
+    spec.driftPerS = f.driftPerS;
+    spec.delayS = f.delayS;
+    spec.dropFraction = f.dropFraction;
+    spec.forceN = f.forceN;
+    return spec;
+}
+
+SimFault fromFaultSpec(const sim::FaultSpec& spec) {
+    SimFault f;
+    f.device = static_cast<service::SimFaultDevice>(spec.device);
+    f.mode = static_cast<service::SimFaultMode>(spec.mode);
+    f.channel = spec.channel;
+    f.startAfterS = spec.startS;
+    f.durationS = spec.durationS;
+    f.garbage = static_cast<service::SimGarbageKind>(spec.garbage);
+    f.bias = spec.bias;
+    f.driftPerS = spec.driftPerS;
+    f.delayS = spec.delayS;
+    f.dropFraction = spec.dropFraction;
+    f.forceN = spec.forceN;
+    return f;
+}
+
+// The client's enums mirror the simulators' value for value.
+static_assert(static_cast<int>(service::SimFaultMode::BeamBreak) ==
+              static_cast<int>(sim::FaultMode::BeamBreak));
+static_assert(static_cast<int>(service::SimFaultDevice::PoseTracker) ==
+              static_cast<int>(sim::FaultDevice::PoseTracker));
+static_assert(static_cast<int>(service::SimGarbageKind::OutOfRange) ==
+              static_cast<int>(sim::GarbageKind::OutOfRange));
+static_assert(service::kSimAllChannels == sim::kAllChannels);
+
+CommandResult MachineService::executeSimulation(const Command& c) {
+    CommandResult result;
+    const char* what = service::toString(c.simulation);
+    if (!simulated()) {
+        result.reason.format("%s refused: simulation only (this link drives hardware)", what);
+        return result;
+    }
+    sim::SimulationControl& control = session_->world();
+    switch (c.simulation) {
+        case SimulationAction::InjectFault: {
+            const SimFault& f = c.fault;
+            if (!std::isfinite(f.startAfterS) || f.startAfterS < 0.0) {
+                result.reason.format("%s refused: the start must be now or later (got %g s)", what,
+                                     f.startAfterS);
+                return result;
+            }
+            if (static_cast<int>(f.device) > static_cast<int>(service::SimFaultDevice::PoseTracker) ||
+                static_cast<int>(f.mode) > static_cast<int>(service::SimFaultMode::BeamBreak) ||
+                static_cast<int>(f.garbage) > static_cast<int>(service::SimGarbageKind::OutOfRange)) {
+                result.reason.format("%s refused: unknown device, mode or garbage kind", what);
+                return result;
+            }
+            sim::FaultId id = 0;
+            const devices::Result r = control.injectFault(toFaultSpec(f, control.timeS()), id);
+            if (!r.ok()) {
+                result.reason.format("%s refused: %s", what, r.reason.c_str());
+                return result;
+            }
+            result.accepted = true;
+            result.reason.format("fault %u", static_cast<unsigned>(id));
+            break;
+        }
+        case SimulationAction::ClearFault: {
+            const devices::Result r = control.clearFault(c.faultId);
+            if (!r.ok()) {
+                result.reason.format("%s refused: %s", what, r.reason.c_str());
+                return result;
+            }
+            result.accepted = true;
+            break;
+        }
+        case SimulationAction::ClearAllFaults:
+            control.clearAllFaults();
+            result.accepted = true;
+            break;
+        case SimulationAction::SetWind: {
+            const SimWind& w = c.wind;
+            if (!std::isfinite(w.meanSpeedMPerS) || w.meanSpeedMPerS < 0.0 ||
+                w.meanSpeedMPerS > 40.0) {
+                result.reason.format("%s refused: mean speed %g m/s outside 0 .. 40 m/s", what,
+                                     w.meanSpeedMPerS);
+                return result;
+            }
+            if (!std::isfinite(w.towardsAzimuthDeg)) {
+                result.reason.format("%s refused: direction not finite", what);
+                return result;
+            }
+            if (!std::isfinite(w.turbulenceIntensity) || w.turbulenceIntensity < 0.0 ||
+                w.turbulenceIntensity > 1.0) {
+                result.reason.format("%s refused: turbulence intensity %g outside 0 .. 1", what,
+                                     w.turbulenceIntensity);
+                return result;
+            }
+            sim::WindSettings settings = session_->plant().wind().settings();
+            settings.meanSpeedMPerS = w.meanSpeedMPerS;
+            settings.towardsAzimuthDeg = w.towardsAzimuthDeg;
+            settings.turbulenceIntensity = w.turbulenceIntensity;
+            session_->plant().setWind(settings);
+            result.accepted = true;
+            break;
+        }
+    }
+    result.after = session_->controller().supervisor().state();
+    return result;
+}
+
+CommandResult MachineService::executeAlarm(const Command& c) {
+    CommandResult result;
+    collectAlarms();
+    std::array<AlarmEntry, kAlarmKeep>& table = *alarmTable_;
+    if (c.alarm == AlarmAction::AcknowledgeAll) {
+        for (AlarmEntry& e : table) e.acknowledged = true;
+        unackedLost_ = 0;
+        result.accepted = true;
+        return result;
+    }
+    const auto sequence = static_cast<std::uint64_t>(c.id);
+    if (c.id <= 0 || sequence > alarmNewest_ ||
+        (alarmNewest_ > kAlarmKeep && sequence <= alarmNewest_ - kAlarmKeep)) {
+        result.reason.format("acknowledge refused: no alarm %lld (newest %llu)",
+                             static_cast<long long>(c.id),
+                             static_cast<unsigned long long>(alarmNewest_));
+        return result;
+    }
+    table[(sequence - 1) % kAlarmKeep].acknowledged = true;
+    result.accepted = true;
+    return result;
+}
+
+void MachineService::collectAlarms() {
+    const AlarmLog& log = session_->controller().supervisor().alarms();
+    std::array<AlarmEntry, kAlarmKeep>& table = *alarmTable_;
+    while (alarmNewest_ < log.latestSequence()) {
+        const std::size_t n = log.copySince(alarmNewest_, alarmScratch_.data(), alarmScratch_.size());
+        if (n == 0) break;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Alarm& a = alarmScratch_[k];
+            AlarmEntry& e = table[(a.sequence - 1) % kAlarmKeep];
+            if (e.sequence != 0 && !e.acknowledged) ++unackedLost_;
+            e.sequence = a.sequence;
+            e.timeS = a.timeS;
+            e.utcUnixS = options_.utcStartUnixS + (a.timeS - simStartS_);
+            e.code = a.code;
+            e.severity = a.severity;
+            e.axis = a.axis;
+            e.text = a.text;
+            e.acknowledged = false;
+            alarmNewest_ = a.sequence;
+        }
+    }
+}
+
+void MachineService::readStatusDevices() {
+    // The devices' feedback, read through the core's interfaces as the controller reads it.
+    sim::SimWorld& world = session_->world();
+    devices::StewartController& legs = world.stewartController();
+    devices::CableDrives& drives = world.cableDrives();
+    devices::PoseTracker& tracker = world.poseTracker();
+    legsAnswered_ = legs.read(legsFeedback_).ok();
+    drivesAnswered_ = drives.read(drivesFeedback_).ok();
+    trackerAnswered_ = tracker.latest(trackerSample_).ok();
+}
+
+void MachineService::fillStatus(ServiceSnapshot& s) {
+    const Controller& controller = session_->controller();
+    const ControllerSnapshot& c = controller.snapshot();
+    const Supervisor& supervisor = controller.supervisor();
+    const double now = session_->timeS();
+
+    // Cables and winches.
+    const CoarsePlan* current = controller.planAt(std::max(0, c.sync.coarseIndex));
+    s.tensionFromPlan = current != nullptr;
+    const double midTension = 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
+    const SupervisorState state = supervisor.state();
+    const bool drivesOn = state == SupervisorState::Enabled || state == SupervisorState::Homed ||
+                          state == SupervisorState::Ready ||
+                          state == SupervisorState::Preadjusting ||
+                          state == SupervisorState::Tracking || state == SupervisorState::Holding;
+    for (int i = 0; i < kCableCount; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        s.cableTensionN[k] = current != nullptr ? current->tensionCabinN[k] : midTension;
+        service::WinchStatus& w = s.winches[k];
+        w.enabled = drivesOn;
+        w.faultBits = drivesAnswered_ ? drivesFeedback_.channelFaults[k]
+                                      : devices::cable_fault::kNotResponding;
+        w.fault = w.faultBits != 0;
+        w.pendingPulses = drivesAnswered_ ? drivesFeedback_.pendingPulses[k] : 0;
+        w.encoderCounts = drivesAnswered_ ? drivesFeedback_.encoderCounts[k] : 0;
+        w.moving = w.pendingPulses != 0 ||
+                   (c.winchesCommanded && c.winchOrder.channels[k].pulses != 0);
+        w.followingErrorKnown = false;
+        w.followingErrorM = 0.0;
+    }
+
+    // Legs.
+    const bool legsKnown = legsAnswered_ && legsFeedback_.homing == devices::HomingState::Homed;
+    for (int i = 0; i < kLegCount; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        service::LegStatus& l = s.legs[k];
+        l.known = legsKnown;
+        l.lengthM = legsKnown ? legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]) : 0.0;
+        l.targetM = c.legTargetsM[i];
+        l.followingErrorM = legsKnown && c.legTargetsM[i] != 0.0 ? l.targetM - l.lengthM : 0.0;
+        l.faultBits = legsAnswered_ ? legsFeedback_.axisFaults[k]
+                                    : devices::axis_fault::kNotResponding;
+    }
+
+    // Tracker: lock, rate over about a second, latency.
+    service::TrackerStatus& t = s.tracker;
+    t.answering = trackerAnswered_;
+    t.configuredRateHz = config_.tracker.rateHz;
+    if (trackerAnswered_) {
+        t.lock = static_cast<std::uint8_t>(trackerSample_.lock);
+        t.sequence = trackerSample_.sequence;
+        t.latencyMs = 1e3 * (trackerSample_.receivedS - trackerSample_.timestampS);
+        t.ageMs = 1e3 * (now - trackerSample_.timestampS);
+        if (rateWindowS_ < 0.0) {
+            rateWindowS_ = now;
+            rateSequence_ = trackerSample_.sequence;
+        } else if (now - rateWindowS_ >= 1.0) {
+            trackerRateHz_ = static_cast<double>(trackerSample_.sequence - rateSequence_) /
+                             (now - rateWindowS_);
+            rateWindowS_ = now;
+            rateSequence_ = trackerSample_.sequence;
+        }
+    } else {
+        t.lock = static_cast<std::uint8_t>(devices::TrackerLock::Searching);
+        trackerRateHz_ = 0.0;
+        rateWindowS_ = -1.0;
+    }
+    t.rateHz = trackerRateHz_;
+
+    // Planner and judge-and-wait.
+    service::PlannerStatus& p = s.planner;
+    const CoarsePlan* plan = controller.planAt(c.plannedThroughIndex);
+    p.havePlan = plan != nullptr;
+    p.index = c.plannedThroughIndex;
+    p.thetaDeg = plan != nullptr ? plan->thetaRad * kRadToDeg : 0.0;
+    p.spreadN = plan != nullptr ? plan->spreadN : 0.0;
+    p.minTensionN = plan != nullptr ? plan->minTensionN : 0.0;
+    p.maxTensionN = plan != nullptr ? plan->maxTensionN : 0.0;
+    p.planMs = plan != nullptr ? plan->planMs : 0.0;
+    p.usedGlobalFallback = plan != nullptr && plan->usedGlobalFallback;
+    p.coarseIndex = c.sync.coarseIndex;
+    p.pathFraction = c.sync.pathFraction;
+    p.waiting = c.sync.waiting;
+    p.waitCause = static_cast<std::uint8_t>(c.sync.waitCause);
+    p.currentWaitS = c.sync.currentWaitS;
+    p.waitCount = c.sync.waitCount;
+    p.totalWaitS = c.sync.totalWaitS;
+    p.longestWaitS = c.sync.longestWaitS;
+
+    // Alarms with their acknowledgement, oldest first.
+    collectAlarms();
+    const std::array<AlarmEntry, kAlarmKeep>& table = *alarmTable_;
+    const std::uint64_t listed =
+        std::min<std::uint64_t>(alarmNewest_, static_cast<std::uint64_t>(service::kSnapshotAlarmList));
+    s.alarmListCount = static_cast<int>(listed);
+    for (std::uint64_t k = 0; k < listed; ++k) {
+        const std::uint64_t sequence = alarmNewest_ - listed + 1 + k;
+        AlarmEntry& out = s.alarmList[static_cast<std::size_t>(k)];
+        out = table[(sequence - 1) % kAlarmKeep];
+        out.active = supervisor.conditionActive(out.code);
+    }
+    std::int64_t unacked = unackedLost_;
+    for (const AlarmEntry& e : table)
+        if (e.sequence != 0 && !e.acknowledged) ++unacked;
+    s.unacknowledgedAlarms = static_cast<int>(unacked);
+
+    // SIMULATION ONLY.
+    const std::size_t faults =
+        session_->world().listFaults(std::span<sim::FaultRecord>(faultScratch_), true);
+    s.simFaultCount = static_cast<int>(std::min<std::size_t>(faults, service::kSnapshotSimFaults));
+    for (int k = 0; k < s.simFaultCount; ++k) {
+        const sim::FaultRecord& r = faultScratch_[static_cast<std::size_t>(k)];
+        service::SimFaultEntry& e = s.simFaults[static_cast<std::size_t>(k)];
+        e.id = r.id;
+        e.fault = fromFaultSpec(r.spec);
+        e.acting = r.spec.activeAt(now);
+    }
+    const sim::WindSettings& wind = session_->plant().wind().settings();
+    s.plantWind.meanSpeedMPerS = wind.meanSpeedMPerS;
+    s.plantWind.towardsAzimuthDeg = wind.towardsAzimuthDeg;
+    s.plantWind.turbulenceIntensity = wind.turbulenceIntensity;
+    s.plantWindVelocityMPerS = session_->plant().wind().velocityMPerS();
+    s.plantCabinVelocityMPerS = session_->plant().cabinVelocityMPerS();
 }
 
 }  // namespace m3::app

@@ -77,6 +77,8 @@
 #include "core/observations/ObservationRunner.hpp"
 #include "core/runtime/SpscQueue.hpp"
 #include "core/sky/Sky.hpp"
+#include "core/devices/DeviceUnits.hpp"
+#include "drivers/sim/FaultBook.hpp"
 
 namespace m3::app {
 
@@ -108,6 +110,15 @@ using service::ServiceLoopTiming;
 using service::ServiceSnapshot;
 using service::ServiceText;
 using service::kSnapshotAlarms;
+using service::AlarmAction;
+using service::AlarmEntry;
+using service::SimFault;
+using service::SimulationAction;
+using service::SimWind;
+
+/// The client's description of a fault as the simulators take it (start: `nowS` + startAfterS).
+sim::FaultSpec toFaultSpec(const SimFault& fault, double nowS);
+SimFault fromFaultSpec(const sim::FaultSpec& spec);
 
 class MachineService final : public MachineLink {
   public:
@@ -196,6 +207,12 @@ class MachineService final : public MachineLink {
     void fillTiming(ServiceLoopTiming& out) const;
     void refuseAll(std::deque<Pending>& pending, const std::string& why);
     CommandReply refusal(const std::string& reason) const;
+    // Status page (control thread).
+    CommandResult executeSimulation(const Command& command);
+    CommandResult executeAlarm(const Command& command);
+    void collectAlarms();
+    void readStatusDevices();
+    void fillStatus(ServiceSnapshot& s);
 
     Config config_;
     MachineServiceOptions options_;
@@ -253,6 +270,24 @@ class MachineService final : public MachineLink {
     ServiceText failure_;
     std::atomic<bool> failed_{false};
     std::string failureText_;  ///< written before failed_ is set, read after
+
+    // Status page: control thread only, preallocated.
+    static constexpr std::size_t kAlarmKeep = 256;  ///< as the supervisor's ring
+    std::unique_ptr<std::array<AlarmEntry, kAlarmKeep>> alarmTable_;  ///< by (sequence-1) % keep
+    std::uint64_t alarmNewest_ = 0;     ///< newest sequence taken into the table
+    std::int64_t unackedLost_ = 0;      ///< unacknowledged alarms overwritten in the table
+    std::array<Alarm, 16> alarmScratch_{};
+    std::array<sim::FaultRecord, sim::FaultBook::kCapacity> faultScratch_{};
+    devices::LegUnits legUnits_;
+    devices::StewartFeedback legsFeedback_{};
+    bool legsAnswered_ = false;
+    devices::CableDrivesFeedback drivesFeedback_{};
+    bool drivesAnswered_ = false;
+    devices::PoseSample trackerSample_{};
+    bool trackerAnswered_ = false;
+    std::uint64_t rateSequence_ = 0;  ///< tracker sequence at the rate window's start
+    double rateWindowS_ = -1.0;       ///< its simulated time (< 0: not begun)
+    double trackerRateHz_ = 0.0;
 };
 
 }  // namespace m3::app

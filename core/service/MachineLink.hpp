@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <future>
 #include <string>
 #include <vector>
@@ -36,14 +37,125 @@ enum class QueueAction : std::uint8_t {
 };
 const char* toString(QueueAction action);
 
+/// What the simulation commands do (Command::Kind::Simulation). Simulation only: a link to
+/// hardware refuses them with the reason.
+enum class SimulationAction : std::uint8_t {
+    InjectFault,     ///< Command::fault
+    ClearFault,      ///< Command::faultId
+    ClearAllFaults,  ///< every injected and configured fault
+    SetWind,         ///< Command::wind
+};
+
+/// What an alarm command does (Command::Kind::Alarm). The service keeps the acknowledgements
+/// (ServiceSnapshot::alarmList): they survive a page change, a console restart, and every
+/// console sees the same.
+enum class AlarmAction : std::uint8_t {
+    Acknowledge,     ///< Command::id: the alarm's sequence number
+    AcknowledgeAll,  ///< every alarm raised so far
+};
+
+// The simulated devices' faults, as a client describes them (the core's mirror of
+// drivers/sim/FaultSpec.hpp, which a client such as the console never includes; same values,
+// same meanings, converted and validated by the service).
+enum class SimFaultDevice : std::uint8_t { CableDrives, StewartController, PoseTracker };
+enum class SimFaultMode : std::uint8_t {
+    Off,           ///< the device stops answering
+    Stuck,         ///< feedback frozen; looks alive
+    Garbage,       ///< feedback out of range or NaN (SimFault::garbage)
+    Wrong,         ///< feedback offset by bias + drift * t
+    Delayed,       ///< feedback delivered delayS later
+    Intermittent,  ///< a fraction of the calls (tracker: samples) lost
+    WinchFault,    ///< cable drives: the channel's servo drive trips
+    LegOverload,   ///< Stewart controller: the leg's measured force rises by forceN
+    BeamBreak,     ///< tracker: the beam is interrupted (then re-acquisition)
+};
+enum class SimGarbageKind : std::uint8_t { NotANumber, OutOfRange };
+inline constexpr int kSimAllChannels = -1;
+
+struct SimFault {
+    SimFaultDevice device = SimFaultDevice::CableDrives;
+    SimFaultMode mode = SimFaultMode::Off;
+    /// Winch or leg 0..5, or kSimAllChannels (off, delayed, intermittent, beam_break: always).
+    int channel = kSimAllChannels;
+    double startAfterS = 0.0;  ///< from the moment the command is executed (simulated time)
+    double durationS = std::numeric_limits<double>::infinity();  ///< infinity: until cleared
+    SimGarbageKind garbage = SimGarbageKind::NotANumber;          ///< garbage
+    double bias = 0.0;          ///< wrong: encoder counts (drives, legs), metres (tracker)
+    double driftPerS = 0.0;     ///< wrong: same units per second
+    double delayS = 0.0;        ///< delayed: (0, 1]
+    double dropFraction = 0.0;  ///< intermittent: (0, 1]
+    double forceN = 0.0;        ///< leg_overload; 0: twice the overload limit
+};
+
+/// The simulated plant's wind (mean, direction, gusts).
+struct SimWind {
+    double meanSpeedMPerS = 0.0;    ///< >= 0
+    double towardsAzimuthDeg = 0.0; ///< from global X towards Y, the way the wind blows
+    double turbulenceIntensity = 0.15;  ///< gusts: sigma_u / mean speed, 0 .. 1
+};
+
+constexpr const char* toString(SimulationAction a) {
+    switch (a) {
+        case SimulationAction::InjectFault: return "inject fault";
+        case SimulationAction::ClearFault: return "clear fault";
+        case SimulationAction::ClearAllFaults: return "clear all faults";
+        case SimulationAction::SetWind: return "set wind";
+    }
+    return "unknown";
+}
+constexpr const char* toString(AlarmAction a) {
+    switch (a) {
+        case AlarmAction::Acknowledge: return "acknowledge";
+        case AlarmAction::AcknowledgeAll: return "acknowledge all";
+    }
+    return "unknown";
+}
+/// The configuration's spellings, as drivers/sim/FaultSpec.hpp ("cable_drives", "beam_break").
+constexpr const char* toString(SimFaultDevice d) {
+    switch (d) {
+        case SimFaultDevice::CableDrives: return "cable_drives";
+        case SimFaultDevice::StewartController: return "stewart_controller";
+        case SimFaultDevice::PoseTracker: return "pose_tracker";
+    }
+    return "unknown";
+}
+constexpr const char* toString(SimFaultMode m) {
+    switch (m) {
+        case SimFaultMode::Off: return "off";
+        case SimFaultMode::Stuck: return "stuck";
+        case SimFaultMode::Garbage: return "garbage";
+        case SimFaultMode::Wrong: return "wrong";
+        case SimFaultMode::Delayed: return "delayed";
+        case SimFaultMode::Intermittent: return "intermittent";
+        case SimFaultMode::WinchFault: return "winch_fault";
+        case SimFaultMode::LegOverload: return "leg_overload";
+        case SimFaultMode::BeamBreak: return "beam_break";
+    }
+    return "unknown";
+}
+constexpr const char* toString(SimGarbageKind g) {
+    return g == SimGarbageKind::NotANumber ? "nan" : "out_of_range";
+}
+
 struct Command {
-    enum class Kind : std::uint8_t { Operator, Queue };
+    enum class Kind : std::uint8_t {
+        Operator,
+        Queue,
+        Simulation,  ///< Command::simulation (simulation only)
+        Alarm,       ///< Command::alarm
+    };
     Kind kind = Kind::Operator;
     OperatorCommand op = OperatorCommand::EStop;
     QueueAction queue = QueueAction::Run;
     std::int64_t id = 0;           ///< the entry (remove, move)
     obs::Observation observation;  ///< add
     std::string reason;            ///< abort ("aborted by the operator" when empty)
+    // Status page (simulation and alarm commands).
+    SimulationAction simulation = SimulationAction::InjectFault;
+    SimFault fault;             ///< inject
+    std::uint32_t faultId = 0;  ///< clear one (ServiceSnapshot::simFaults[k].id)
+    SimWind wind;               ///< set wind
+    AlarmAction alarm = AlarmAction::Acknowledge;  ///< the alarm: Command::id (its sequence)
 
     static Command operatorCommand(OperatorCommand c) {
         Command out;
@@ -60,6 +172,46 @@ struct Command {
     static Command add(const obs::Observation& o) {
         Command out = queueAction(QueueAction::Add);
         out.observation = o;
+        return out;
+    }
+    static Command injectFault(const SimFault& f) {
+        Command out;
+        out.kind = Kind::Simulation;
+        out.simulation = SimulationAction::InjectFault;
+        out.fault = f;
+        return out;
+    }
+    static Command clearFault(std::uint32_t faultId) {
+        Command out;
+        out.kind = Kind::Simulation;
+        out.simulation = SimulationAction::ClearFault;
+        out.faultId = faultId;
+        return out;
+    }
+    static Command clearAllFaults() {
+        Command out;
+        out.kind = Kind::Simulation;
+        out.simulation = SimulationAction::ClearAllFaults;
+        return out;
+    }
+    static Command setWind(const SimWind& w) {
+        Command out;
+        out.kind = Kind::Simulation;
+        out.simulation = SimulationAction::SetWind;
+        out.wind = w;
+        return out;
+    }
+    static Command acknowledge(std::int64_t alarmSequence) {
+        Command out;
+        out.kind = Kind::Alarm;
+        out.alarm = AlarmAction::Acknowledge;
+        out.id = alarmSequence;
+        return out;
+    }
+    static Command acknowledgeAll() {
+        Command out;
+        out.kind = Kind::Alarm;
+        out.alarm = AlarmAction::AcknowledgeAll;
         return out;
     }
 };
@@ -104,9 +256,89 @@ struct SeriesSample {
     float orientationErrorArcmin = 0.0f;  ///< true feed axis against the desired axis
     float thetaDeg = 0.0f;                ///< the newest plan's theta
     float plannerMs = 0.0f;               ///< the newest plan's planning time
+    /// The controller's tension per cable (ServiceSnapshot::cableTensionN).
+    std::array<float, 6> tensionsN{};
+    /// Measured leg lengths, joint to joint (ServiceSnapshot::legs[i].lengthM); NaN while
+    /// unknown (legs not homed, no answer from the motion controller).
+    std::array<float, 6> legStrokesM{};
 };
 
 inline constexpr int kSnapshotAlarms = 8;
+/// The newest alarms the snapshot lists with their acknowledgement (ServiceSnapshot::alarmList).
+inline constexpr int kSnapshotAlarmList = 32;
+/// The simulator faults the snapshot lists (the simulators hold at most 32).
+inline constexpr int kSnapshotSimFaults = 16;
+
+/// One winch as the controller knows it (its drive's feedback and its orders).
+struct WinchStatus {
+    bool enabled = false;  ///< drives powered (the supervisor's state allows it)
+    bool fault = false;    ///< any channel fault bit (devices::cable_fault)
+    std::uint32_t faultBits = 0;
+    bool moving = false;                ///< pulses pending on the card, or ordered this cycle
+    std::int64_t pendingPulses = 0;     ///< still to be emitted by the card
+    std::int64_t encoderCounts = 0;     ///< since homing
+    bool followingErrorKnown = false;   ///< the service does not know the controller's issued
+    double followingErrorM = 0.0;       ///< pulses yet: see the supervisor's alarms
+};
+
+/// One leg as the controller knows it (the motion controller's feedback and the last setpoint).
+struct LegStatus {
+    bool known = false;     ///< homed and answering: lengthM and followingErrorM mean something
+    double lengthM = 0.0;   ///< measured, joint to joint
+    double targetM = 0.0;   ///< the last setpoint passed by the supervisor
+    double followingErrorM = 0.0;  ///< target - measured (0 before a setpoint)
+    std::uint32_t faultBits = 0;   ///< devices::axis_fault bits
+};
+
+struct TrackerStatus {
+    bool answering = false;  ///< the tracker answered the last read with a sample
+    std::uint8_t lock = 2;   ///< devices::TrackerLock (0 locked, 1 beam broken, 2 searching)
+    double rateHz = 0.0;     ///< new samples per second over the last second or so
+    double configuredRateHz = 0.0;
+    double latencyMs = 0.0;  ///< newest sample: received - measured
+    double ageMs = 0.0;      ///< now - the newest sample's measurement
+    std::uint64_t sequence = 0;
+};
+
+/// The macro planner and judge-and-wait (the newest plan, the feed's waits).
+struct PlannerStatus {
+    bool havePlan = false;
+    int index = -1;  ///< the coarse point the newest plan is for
+    double thetaDeg = 0.0;
+    double spreadN = 0.0;  ///< max - min cabin-end tension of the plan
+    double minTensionN = 0.0;
+    double maxTensionN = 0.0;
+    double planMs = 0.0;
+    bool usedGlobalFallback = false;
+    int coarseIndex = 0;  ///< the feed's last synchronised point
+    double pathFraction = 0.0;
+    bool waiting = false;
+    std::uint8_t waitCause = 0;  ///< WaitCause
+    double currentWaitS = 0.0;
+    int waitCount = 0;
+    double totalWaitS = 0.0;
+    double longestWaitS = 0.0;
+};
+
+/// An alarm with its acknowledgement.
+struct AlarmEntry {
+    std::uint64_t sequence = 0;  ///< the supervisor's (1, 2, ...): what acknowledge names
+    double timeS = 0.0;          ///< simulated (controller) time when raised
+    double utcUnixS = 0.0;
+    AlarmCode code = AlarmCode::EStopCommanded;
+    AlarmSeverity severity = AlarmSeverity::Warning;
+    int axis = 0;
+    ServiceText text;
+    bool acknowledged = false;
+    bool active = false;  ///< its condition (code, any axis) is present at the last check
+};
+
+/// A simulator fault (SIMULATION ONLY).
+struct SimFaultEntry {
+    std::uint32_t id = 0;
+    SimFault fault;      ///< startAfterS holds the absolute start (simulated time)
+    bool acting = false; ///< acting now (else scheduled)
+};
 
 struct ServiceSnapshot {
     std::uint64_t sequence = 0;  ///< counts the snapshots published
@@ -152,6 +384,27 @@ struct ServiceSnapshot {
 
     ServiceLoopTiming timing;
     std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
+
+    // Status page: what the controller knows (its estimates, its devices' feedback).
+    /// The controller's tension per cable: the plan's cabin-end tension at the feed's
+    /// synchronised point, what the supervisor checks (the limits' mid-point before a plan).
+    std::array<double, kCableCount> cableTensionN{};
+    bool tensionFromPlan = false;
+    std::array<WinchStatus, kCableCount> winches{};
+    std::array<LegStatus, kLegCount> legs{};
+    TrackerStatus tracker;
+    PlannerStatus planner;
+    /// The newest kSnapshotAlarmList alarms, oldest first, with their acknowledgement.
+    int alarmListCount = 0;
+    std::array<AlarmEntry, kSnapshotAlarmList> alarmList{};
+    int unacknowledgedAlarms = 0;  ///< among all alarms raised (not only the listed ones)
+
+    // SIMULATION ONLY: the simulators' faults and the plant's wind and motion (truth).
+    int simFaultCount = 0;
+    std::array<SimFaultEntry, kSnapshotSimFaults> simFaults{};
+    SimWind plantWind;
+    Vec3 plantWindVelocityMPerS = Vec3::Zero();
+    Vec3 plantCabinVelocityMPerS = Vec3::Zero();  ///< the cabin's true velocity
 };
 
 /// The service as its clients see it. Every member may be called from any thread, except
