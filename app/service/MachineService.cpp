@@ -766,6 +766,14 @@ void MachineService::readStatusDevices() {
     legsAnswered_ = legs.read(legsFeedback_).ok();
     drivesAnswered_ = drives.read(drivesFeedback_).ok();
     trackerAnswered_ = tracker.latest(trackerSample_).ok();
+    // The rate counts measurements: samples delivered without lock (beam broken, searching)
+    // do not count. Samples that arrived between two reads are taken to share the newest's lock.
+    if (trackerAnswered_) {
+        if (trackerSample_.sequence > lastTrackerSequence_ && lastTrackerSequence_ != 0 &&
+            trackerSample_.lock == devices::TrackerLock::Locked)
+            lockedSamples_ += trackerSample_.sequence - lastTrackerSequence_;
+        lastTrackerSequence_ = trackerSample_.sequence;
+    }
 }
 
 void MachineService::fillStatus(ServiceSnapshot& s) {
@@ -821,19 +829,17 @@ void MachineService::fillStatus(ServiceSnapshot& s) {
         t.sequence = trackerSample_.sequence;
         t.latencyMs = 1e3 * (trackerSample_.receivedS - trackerSample_.timestampS);
         t.ageMs = 1e3 * (now - trackerSample_.timestampS);
-        if (rateWindowS_ < 0.0) {
-            rateWindowS_ = now;
-            rateSequence_ = trackerSample_.sequence;
-        } else if (now - rateWindowS_ >= 1.0) {
-            trackerRateHz_ = static_cast<double>(trackerSample_.sequence - rateSequence_) /
-                             (now - rateWindowS_);
-            rateWindowS_ = now;
-            rateSequence_ = trackerSample_.sequence;
-        }
     } else {
         t.lock = static_cast<std::uint8_t>(devices::TrackerLock::Searching);
-        trackerRateHz_ = 0.0;
-        rateWindowS_ = -1.0;
+    }
+    // Measurements per second over windows of about half a second.
+    if (rateWindowS_ < 0.0) {
+        rateWindowS_ = now;
+        rateSequence_ = lockedSamples_;
+    } else if (now - rateWindowS_ >= 0.5) {
+        trackerRateHz_ = static_cast<double>(lockedSamples_ - rateSequence_) / (now - rateWindowS_);
+        rateWindowS_ = now;
+        rateSequence_ = lockedSamples_;
     }
     t.rateHz = trackerRateHz_;
 

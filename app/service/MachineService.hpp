@@ -285,8 +285,10 @@ class MachineService final : public MachineLink {
     bool drivesAnswered_ = false;
     devices::PoseSample trackerSample_{};
     bool trackerAnswered_ = false;
-    std::uint64_t rateSequence_ = 0;  ///< tracker sequence at the rate window's start
-    double rateWindowS_ = -1.0;       ///< its simulated time (< 0: not begun)
+    std::uint64_t lastTrackerSequence_ = 0;
+    std::uint64_t lockedSamples_ = 0;  ///< measurements (locked samples) counted so far
+    std::uint64_t rateSequence_ = 0;   ///< lockedSamples_ at the rate window's start
+    double rateWindowS_ = -1.0;        ///< its simulated time (< 0: not begun)
     double trackerRateHz_ = 0.0;
 };
 

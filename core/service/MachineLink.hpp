@@ -293,7 +293,7 @@ struct LegStatus {
 struct TrackerStatus {
     bool answering = false;  ///< the tracker answered the last read with a sample
     std::uint8_t lock = 2;   ///< devices::TrackerLock (0 locked, 1 beam broken, 2 searching)
-    double rateHz = 0.0;     ///< new samples per second over the last second or so
+    double rateHz = 0.0;     ///< measurements (locked samples) per second, over the last 0.5 s
     double configuredRateHz = 0.0;
     double latencyMs = 0.0;  ///< newest sample: received - measured
     double ageMs = 0.0;      ///< now - the newest sample's measurement
