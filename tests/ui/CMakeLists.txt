@@ -27,3 +27,10 @@ target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PRO
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The status page: its event log (no display), and the page on a real machine service
+# (offscreen).
+add_executable(status_event_log_test status_event_log_test.cpp)
+target_link_libraries(status_event_log_test PRIVATE m3_ui_status GTest::gtest GTest::gtest_main
+                                                    m3_warnings)
+gtest_discover_tests(status_event_log_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)

@@ -45,7 +45,12 @@ std::int64_t queryInt(records::sqlite::Database& db, const char* sql) {
 EventLog::EventLog(const std::string& path) : path_(path) {
     const auto fail = [&](const std::string& why) {
         db_.reset();
-        throw std::runtime_error("event log " + path_ + ": " + why);
+        std::string text = "event log " + path_ + ": ";
+        if (why.find("file is not a database") != std::string::npos)
+            text += "not an SQLite database (" + why + ")";
+        else
+            text += why;
+        throw std::runtime_error(text + "; the file is left as it is");
     };
     try {
         db_ = std::make_unique<records::sqlite::Database>(
