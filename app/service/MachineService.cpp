@@ -401,6 +401,9 @@ void MachineService::executeOnControlThread(Pending& p) {
     }
     reply.accepted = result.accepted;
     if (!result.accepted) reply.reason = result.reason.c_str();
+    if (result.accepted && c.kind == Command::Kind::Simulation &&
+        c.simulation == SimulationAction::InjectFault)
+        reply.id = injectedFaultId_;
     reply.stateAfter = controller.supervisor().state();
     p.reply.set_value(std::move(reply));
 }
@@ -664,7 +667,7 @@ CommandResult MachineService::executeSimulation(const Command& c) {
                 return result;
             }
             result.accepted = true;
-            result.reason.format("fault %u", static_cast<unsigned>(id));
+            injectedFaultId_ = id;
             break;
         }
         case SimulationAction::ClearFault: {

@@ -290,6 +290,7 @@ class MachineService final : public MachineLink {
     std::uint64_t rateSequence_ = 0;   ///< lockedSamples_ at the rate window's start
     double rateWindowS_ = -1.0;        ///< its simulated time (< 0: not begun)
     double trackerRateHz_ = 0.0;
+    sim::FaultId injectedFaultId_ = 0;  ///< the newest injected fault's (its reply's id)
 };
 
 }  // namespace m3::app

@@ -220,7 +220,7 @@ struct Command {
 struct CommandReply {
     bool accepted = false;
     std::string reason;   ///< empty when accepted
-    std::int64_t id = 0;  ///< add: the new entry's id
+    std::int64_t id = 0;  ///< add: the new entry's id; inject fault: the fault's id
     SupervisorState stateAfter = SupervisorState::EStop;
     double utcUnixS = 0.0;  ///< when it was executed (simulated UTC)
 };

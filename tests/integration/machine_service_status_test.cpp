@@ -244,6 +244,7 @@ TEST(MachineServiceStatus, AnInjectedWinchFaultRaisesItsAlarmFaultsTheMachineAnd
     trip.channel = 2;
     r = service->submit(app::Command::injectFault(trip)).get();
     ASSERT_TRUE(r.accepted) << r.reason;
+    const std::int64_t tripId = r.id;
     app::ServiceSnapshot s;
     ASSERT_TRUE(waitFor(
         *service, 3.0,
@@ -251,6 +252,7 @@ TEST(MachineServiceStatus, AnInjectedWinchFaultRaisesItsAlarmFaultsTheMachineAnd
         << toString(s.state);
     // Listed as acting; the winch shows its fault; the alarm is listed, unacknowledged.
     ASSERT_EQ(s.simFaultCount, 1);
+    EXPECT_EQ(static_cast<std::int64_t>(s.simFaults[0].id), tripId);
     EXPECT_TRUE(s.simFaults[0].acting);
     EXPECT_EQ(s.simFaults[0].fault.mode, service::SimFaultMode::WinchFault);
     EXPECT_EQ(s.simFaults[0].fault.channel, 2);

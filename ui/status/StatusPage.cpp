@@ -1,5 +1,6 @@
 #include "ui/status/StatusPage.hpp"
 
+#include <QAbstractButton>
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QDateTime>
@@ -64,6 +65,11 @@ QTableWidget* makeTable(int rows, const QStringList& headers) {
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     t->horizontalHeader()->setStretchLastSection(true);
     t->setSelectionBehavior(QAbstractItemView::SelectRows);
+    // The corner button (select all) is a control too.
+    for (QAbstractButton* corner : t->findChildren<QAbstractButton*>()) {
+        corner->setAccessibleName(StatusPage::tr("Select all rows"));
+        corner->setToolTip(StatusPage::tr("Select every row of the table"));
+    }
     return t;
 }
 
