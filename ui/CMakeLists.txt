@@ -29,7 +29,8 @@ target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
 # The status page: the machine's figures, the alarms with acknowledge, the persistent event log
 # (SQLite), and in simulation the wind and the simulators' faults.
 add_library(m3_ui_status STATIC status/StatusPage.cpp status/StatusPage.hpp status/EventLog.cpp
-                                status/EventLog.hpp)
+                                status/EventLog.hpp status/EventRecorder.cpp
+                                status/EventRecorder.hpp)
 set_target_properties(m3_ui_status PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_status PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_status PUBLIC m3_ui_client core Qt6::Widgets PRIVATE m3_warnings)

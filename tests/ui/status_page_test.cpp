@@ -84,10 +84,11 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     MachineClient client(*service);
     const QString logPath = QString::fromStdString(
         (test::ScratchFiles::freshDir("page-log") / "events.sqlite").string());
-    auto page = std::make_unique<StatusPage>(client, logPath);
+    auto recorder = std::make_unique<EventRecorder>(client, logPath);
+    EXPECT_TRUE(recorder->persistent()) << recorder->error().toStdString();
+    auto page = std::make_unique<StatusPage>(client, *recorder);
     page->resize(1400, 1000);
     page->show();
-    EXPECT_TRUE(page->eventLogError().isEmpty()) << page->eventLogError().toStdString();
 
     // The figures: the controller's tensions, the loop's period.
     auto* cables = find<QTableWidget>(*page, "statusCables");
@@ -179,21 +180,38 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     EXPECT_TRUE(logged.contains(QStringLiteral("acknowledge alarm %1: accepted").arg(sequence)));
     EXPECT_TRUE(logged.contains(QStringLiteral("alarm | alarm %1").arg(sequence)));
     EXPECT_TRUE(logged.contains(QStringLiteral("state | state estop")));
-    const int rowsBefore = events->rowCount();
 
-    // A new page (a page change, or the console restarted): the log is reloaded from its file,
-    // the acknowledgement kept by the service.
+    // A page change: the new page shows the same events (recorded once, not again), and the
+    // acknowledgement kept by the service.
+    QCoreApplication::processEvents();
+    const int before = static_cast<int>(recorder->recent().size());
     page.reset();
-    page = std::make_unique<StatusPage>(client, logPath);
+    page = std::make_unique<StatusPage>(client, *recorder);
     page->show();
     events = find<QTableWidget>(*page, "eventLog");
     alarms = find<QTableWidget>(*page, "alarmList");
-    EXPECT_GE(events->rowCount(), rowsBefore);
-    EXPECT_TRUE(allEvents(events).contains(
-        QStringLiteral("inject fault: cable drives, winch drive fault, channel 3: accepted")));
     ASSERT_TRUE(pumpUntil(2.0, [&] { return rowWith(alarms, 0, sequence) >= 0; }));
     EXPECT_EQ(alarms->item(rowWith(alarms, 0, sequence), kAckColumn)->text(),
               StatusPage::tr("yes"));
+    EXPECT_TRUE(allEvents(events).startsWith(logged)) << allEvents(events).toStdString();
+    const int shown = events->rowCount();
+    EXPECT_EQ(shown, static_cast<int>(recorder->recent().size()));
+    EXPECT_EQ(shown, before);
+
+    // The console restarted: a new recorder reads the file; the commands are there.
+    page.reset();
+    recorder.reset();
+    {
+        EventLog file(logPath.toStdString());
+        EXPECT_EQ(file.size(), shown);  // each event once, whatever the pages
+    }
+    recorder = std::make_unique<EventRecorder>(client, logPath);
+    page = std::make_unique<StatusPage>(client, *recorder);
+    events = find<QTableWidget>(*page, "eventLog");
+    const QString reloaded = allEvents(events);
+    EXPECT_TRUE(reloaded.startsWith(logged)) << reloaded.toStdString();
+    EXPECT_TRUE(reloaded.contains(
+        QStringLiteral("inject fault: cable drives, winch drive fault, channel 3: accepted")));
 
     // A log file that is not one: the page says so and goes on without it.
     const std::string bad = (test::ScratchFiles::freshDir("bad-log") / "events.sqlite").string();
@@ -201,12 +219,15 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
         std::ofstream out(bad);
         out << "this is not a database, it is a text file that happens to be here\n";
     }
-    StatusPage noLog(client, QString::fromStdString(bad));
-    EXPECT_FALSE(noLog.eventLogError().isEmpty());
+    EventRecorder badRecorder(client, QString::fromStdString(bad));
+    EXPECT_FALSE(badRecorder.persistent());
+    EXPECT_FALSE(badRecorder.error().isEmpty());
+    StatusPage noLog(client, badRecorder);
     EXPECT_TRUE(find<QLabel>(noLog, "eventLogStatus")->text().contains(
         QStringLiteral("not an SQLite database")));
     std::printf("  %s\n", qPrintable(find<QLabel>(noLog, "eventLogStatus")->text()));
     page.reset();
+    recorder.reset();
     service->stop();
 }
 

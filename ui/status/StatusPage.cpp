@@ -4,7 +4,6 @@
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QDateTime>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -14,7 +13,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QStandardPaths>
 #include <QTableWidget>
 #include <QTimeZone>
 #include <QVBoxLayout>
@@ -145,33 +143,30 @@ QString severityText(AlarmSeverity s) {
 
 }  // namespace
 
-QString StatusPage::defaultEventLogPath() {
-    QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    if (folder.isEmpty()) folder = QDir::homePath() + QStringLiteral("/.m3-console");
-    QDir().mkpath(folder);
-    return folder + QStringLiteral("/events.sqlite");
-}
-
-StatusPage::StatusPage(MachineClient& client, const QString& eventLogPath, QWidget* parent)
-    : QWidget(parent), client_(client) {
+StatusPage::StatusPage(MachineClient& client, EventRecorder& recorder, QWidget* parent)
+    : QWidget(parent), client_(client), recorder_(recorder) {
     setObjectName(QStringLiteral("statusPage"));
     setAccessibleName(tr("Status"));
     build();
-    const QString path = eventLogPath.isEmpty() ? defaultEventLogPath() : eventLogPath;
-    try {
-        log_ = std::make_unique<EventLog>(path.toStdString());
-        for (const LoggedEvent& e : log_->recent(kShownEvents))
-            showEvent(e.utcUnixS, e.kind, QString::fromStdString(e.text));
-        setText(logStatus_, tr("Event log: %1").arg(path));
-    } catch (const std::exception& e) {
-        log_.reset();
-        eventLogError_ = QString::fromStdString(e.what());
-        setText(logStatus_, tr("Event log not kept (%1)").arg(eventLogError_));
+    const std::deque<LoggedEvent>& recent = recorder_.recent();
+    const std::size_t skip =
+        recent.size() > static_cast<std::size_t>(kShownEvents) ? recent.size() - kShownEvents : 0;
+    for (std::size_t k = skip; k < recent.size(); ++k) showEvent(recent[k]);
+    showLogStatus();
+    connect(&recorder_, &EventRecorder::recorded, this, &StatusPage::showEvent);
+    connect(&recorder_, &EventRecorder::errorChanged, this, &StatusPage::showLogStatus);
+    connect(&client_, &MachineClient::snapshotUpdated, this, &StatusPage::onSnapshot);
+    if (client_.haveSnapshot()) onSnapshot(client_.snapshot());
+}
+
+void StatusPage::showLogStatus() {
+    if (recorder_.persistent()) {
+        setText(logStatus_, tr("Event log: %1").arg(recorder_.path()));
+        logStatus_->setStyleSheet(QString());
+    } else {
+        setText(logStatus_, tr("Event log not kept (%1)").arg(recorder_.error()));
         logStatus_->setStyleSheet(QStringLiteral("color: #b00000; font-weight: bold;"));
     }
-    connect(&client_, &MachineClient::snapshotUpdated, this, &StatusPage::onSnapshot);
-    connect(&client_, &MachineClient::replied, this, &StatusPage::onReply);
-    if (client_.haveSnapshot()) onSnapshot(client_.snapshot());
 }
 
 StatusPage::~StatusPage() = default;
@@ -506,67 +501,18 @@ void StatusPage::acknowledgeSelected() {
     }
 }
 
-void StatusPage::onReply(quint64, const QString& what, const service::CommandReply& reply) {
-    const QString text =
-        reply.accepted
-            ? tr("%1: accepted (state %2)").arg(what, QString::fromLatin1(toString(reply.stateAfter)))
-            : tr("%1: refused: %2").arg(what, QString::fromStdString(reply.reason));
-    logEvent(reply.utcUnixS, EventKind::Command, text);
-}
-
-void StatusPage::logEvent(double utcUnixS, EventKind kind, const QString& text) {
-    if (log_) {
-        try {
-            log_->append(utcUnixS, kind, text.toStdString());
-        } catch (const std::exception& e) {
-            eventLogError_ = QString::fromStdString(e.what());
-            setText(logStatus_, tr("Event log not kept (%1)").arg(eventLogError_));
-            logStatus_->setStyleSheet(QStringLiteral("color: #b00000; font-weight: bold;"));
-            log_.reset();
-        }
-    }
-    showEvent(utcUnixS, kind, text);
-}
-
-void StatusPage::showEvent(double utcUnixS, EventKind kind, const QString& text) {
+void StatusPage::showEvent(const LoggedEvent& e) {
     if (events_->rowCount() >= kMaxEventRows) events_->removeRow(0);
     const int row = events_->rowCount();
     events_->insertRow(row);
-    setCell(events_, row, 0, utcText(utcUnixS));
-    setCell(events_, row, 1, QString::fromLatin1(toString(kind)));
-    setCell(events_, row, 2, text);
+    setCell(events_, row, 0, utcText(e.utcUnixS));
+    setCell(events_, row, 1, QString::fromLatin1(toString(e.kind)));
+    setCell(events_, row, 2, QString::fromStdString(e.text));
     events_->scrollToBottom();
 }
 
 void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
     const Config& config = client_.config();
-    // State changes and new alarms go to the event log (once each).
-    if (!haveState_ || s.state != lastState_) {
-        QString text = tr("state %1").arg(QString::fromLatin1(toString(s.state)));
-        if (haveState_)
-            text = tr("state %1 → %2")
-                       .arg(QString::fromLatin1(toString(lastState_)),
-                            QString::fromLatin1(toString(s.state)));
-        if (!s.stopReason.empty() && (s.state == SupervisorState::EStop ||
-                                      s.state == SupervisorState::Fault ||
-                                      s.state == SupervisorState::Holding))
-            text += tr(" (%1)").arg(QString::fromUtf8(s.stopReason.c_str()));
-        logEvent(s.utcUnixS, EventKind::State, text);
-        haveState_ = true;
-        lastState_ = s.state;
-    }
-    for (int k = 0; k < s.alarmListCount; ++k) {
-        const service::AlarmEntry& a = s.alarmList[static_cast<std::size_t>(k)];
-        if (a.sequence <= lastAlarmLogged_) continue;
-        logEvent(a.utcUnixS, EventKind::Alarm,
-                 tr("alarm %1 (%2, %3%4): %5")
-                     .arg(a.sequence)
-                     .arg(severityText(a.severity), QString::fromLatin1(toString(a.code)),
-                          a.axis > 0 ? tr(", axis %1").arg(a.axis) : QString(),
-                          QString::fromUtf8(a.text.c_str())));
-        lastAlarmLogged_ = a.sequence;
-    }
-
     setText(machineState_,
             s.stopReason.empty()
                 ? QString::fromLatin1(toString(s.state))

@@ -2,13 +2,15 @@
 // The console's status page: per cable the controller's tension and the winch's state, per leg
 // its stroke and following error, the tracker (lock, rate, latency), the control loop (period,
 // jitter, overruns), the planner (theta, spread, planning time, judge-and-wait's waits), the
-// alarm list with acknowledge, the event log (persistent, ui/status/EventLog), and in
-// simulation a panel for the wind and for the simulators' faults.
+// alarm list with acknowledge, the event log (persistent: ui/status/EventRecorder writes it,
+// whatever page is shown; the page shows it), and in simulation a panel for the wind and for
+// the simulators' faults.
 //
 // Everything comes from MachineClient::snapshotUpdated (at most 30 Hz): the page only sets
 // texts of widgets made once (a text is set only when it changed). Commands go through
-// MachineClient::send; every reply the client reports (this page's and every other page's) is
-// written to the event log with its reason. The acknowledgements live in the machine service
+// MachineClient::send; the recorder writes every reply the client reports (this page's and
+// every other page's) to the event log with its reason. The acknowledgements live in the
+// machine service
 // (Command::acknowledge), so a list the operator acknowledged stays acknowledged whichever page
 // or console shows it next.
 #include <QString>
@@ -20,6 +22,7 @@
 #include "core/service/MachineLink.hpp"
 #include "ui/console/MachineClient.hpp"
 #include "ui/status/EventLog.hpp"
+#include "ui/status/EventRecorder.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -34,21 +37,12 @@ namespace m3::ui {
 class StatusPage : public QWidget {
     Q_OBJECT
   public:
-    /// `eventLogPath`: the event log's SQLite file (empty: defaultEventLogPath()). A file that
-    /// cannot be opened leaves the page without persistence, saying why (eventLogError()).
-    explicit StatusPage(MachineClient& client, const QString& eventLogPath = {},
-                        QWidget* parent = nullptr);
+    /// The client and the recorder (one per console) must outlive the page.
+    StatusPage(MachineClient& client, EventRecorder& recorder, QWidget* parent = nullptr);
     ~StatusPage() override;
 
-    /// events.sqlite in the console's data folder (QStandardPaths::AppDataLocation), which is
-    /// created when missing.
-    static QString defaultEventLogPath();
-    /// Events shown from the log when the page opens.
+    /// Events shown from the recorder when the page opens.
     static constexpr int kShownEvents = 200;
-
-    /// Empty when the log is open; else why not (also shown above the log's view).
-    const QString& eventLogError() const { return eventLogError_; }
-    const EventLog* eventLog() const { return log_.get(); }
 
   private:
     void build();
@@ -59,9 +53,8 @@ class StatusPage : public QWidget {
     QWidget* buildEvents();
     QWidget* buildSimulation();
     void onSnapshot(const service::ServiceSnapshot& s);
-    void onReply(quint64 id, const QString& what, const service::CommandReply& reply);
-    void logEvent(double utcUnixS, EventKind kind, const QString& text);
-    void showEvent(double utcUnixS, EventKind kind, const QString& text);
+    void showEvent(const LoggedEvent& event);
+    void showLogStatus();
     void acknowledgeSelected();
     void applyWind();
     void injectFault();
@@ -69,8 +62,7 @@ class StatusPage : public QWidget {
     void updateFaultForm();
 
     MachineClient& client_;
-    std::unique_ptr<EventLog> log_;
-    QString eventLogError_;
+    EventRecorder& recorder_;
 
     QTableWidget* cables_ = nullptr;
     QTableWidget* legs_ = nullptr;
@@ -115,10 +107,7 @@ class StatusPage : public QWidget {
     QPushButton* clearFault_ = nullptr;
     QPushButton* clearAllFaults_ = nullptr;
 
-    // What was seen last (logged once).
-    bool haveState_ = false;
-    SupervisorState lastState_ = SupervisorState::EStop;
-    std::uint64_t lastAlarmLogged_ = 0;
+    // What the alarm rows show (their look is set again only when it changes).
     std::array<std::uint64_t, service::kSnapshotAlarmList> shownAlarm_{};
     std::array<int, service::kSnapshotAlarmList> shownAck_{};
     std::array<std::uint32_t, service::kSnapshotSimFaults> shownFault_{};
