@@ -514,15 +514,15 @@ void MachineService::sampleSeries() {
     const CoarsePlan* current = controller.planAt(std::max(0, s.sync.coarseIndex));
     const double midTension = 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
     readStatusDevices();
-    const bool legsKnown =
-        legsAnswered_ && legsFeedback_.homing == devices::HomingState::Homed;
+    const bool legsKnown = legsAnswered_ && legsFeedback_.homing == devices::HomingState::Homed;
     for (int i = 0; i < kCableCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
         out.tensionsN[k] =
             static_cast<float>(current != nullptr ? current->tensionCabinN[k] : midTension);
         out.legStrokesM[k] =
-            legsKnown ? static_cast<float>(legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]))
-                      : std::numeric_limits<float>::quiet_NaN();
+            legsKnown
+                ? static_cast<float>(legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]))
+                : std::numeric_limits<float>::quiet_NaN();
     }
     if (!series_.tryPush(out)) seriesDropped_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -654,9 +654,11 @@ CommandResult MachineService::executeSimulation(const Command& c) {
                                      f.startAfterS);
                 return result;
             }
-            if (static_cast<int>(f.device) > static_cast<int>(service::SimFaultDevice::PoseTracker) ||
+            if (static_cast<int>(f.device) >
+                    static_cast<int>(service::SimFaultDevice::PoseTracker) ||
                 static_cast<int>(f.mode) > static_cast<int>(service::SimFaultMode::BeamBreak) ||
-                static_cast<int>(f.garbage) > static_cast<int>(service::SimGarbageKind::OutOfRange)) {
+                static_cast<int>(f.garbage) >
+                    static_cast<int>(service::SimGarbageKind::OutOfRange)) {
                 result.reason.format("%s refused: unknown device, mode or garbage kind", what);
                 return result;
             }
@@ -741,7 +743,8 @@ void MachineService::collectAlarms() {
     const AlarmLog& log = session_->controller().supervisor().alarms();
     std::array<AlarmEntry, kAlarmKeep>& table = *alarmTable_;
     while (alarmNewest_ < log.latestSequence()) {
-        const std::size_t n = log.copySince(alarmNewest_, alarmScratch_.data(), alarmScratch_.size());
+        const std::size_t n =
+            log.copySince(alarmNewest_, alarmScratch_.data(), alarmScratch_.size());
         if (n == 0) break;
         for (std::size_t k = 0; k < n; ++k) {
             const Alarm& a = alarmScratch_[k];
@@ -804,8 +807,8 @@ void MachineService::fillStatus(ServiceSnapshot& s) {
         w.fault = w.faultBits != 0;
         w.pendingPulses = drivesAnswered_ ? drivesFeedback_.pendingPulses[k] : 0;
         w.encoderCounts = drivesAnswered_ ? drivesFeedback_.encoderCounts[k] : 0;
-        w.moving = w.pendingPulses != 0 ||
-                   (c.winchesCommanded && c.winchOrder.channels[k].pulses != 0);
+        w.moving =
+            w.pendingPulses != 0 || (c.winchesCommanded && c.winchOrder.channels[k].pulses != 0);
         w.followingErrorKnown = false;
         w.followingErrorM = 0.0;
     }
@@ -819,8 +822,8 @@ void MachineService::fillStatus(ServiceSnapshot& s) {
         l.lengthM = legsKnown ? legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]) : 0.0;
         l.targetM = c.legTargetsM[i];
         l.followingErrorM = legsKnown && c.legTargetsM[i] != 0.0 ? l.targetM - l.lengthM : 0.0;
-        l.faultBits = legsAnswered_ ? legsFeedback_.axisFaults[k]
-                                    : devices::axis_fault::kNotResponding;
+        l.faultBits =
+            legsAnswered_ ? legsFeedback_.axisFaults[k] : devices::axis_fault::kNotResponding;
     }
 
     // Tracker: lock, rate over about a second, latency.
@@ -869,8 +872,8 @@ void MachineService::fillStatus(ServiceSnapshot& s) {
     // Alarms with their acknowledgement, oldest first.
     collectAlarms();
     const std::array<AlarmEntry, kAlarmKeep>& table = *alarmTable_;
-    const std::uint64_t listed =
-        std::min<std::uint64_t>(alarmNewest_, static_cast<std::uint64_t>(service::kSnapshotAlarmList));
+    const std::uint64_t listed = std::min<std::uint64_t>(
+        alarmNewest_, static_cast<std::uint64_t>(service::kSnapshotAlarmList));
     s.alarmListCount = static_cast<int>(listed);
     for (std::uint64_t k = 0; k < listed; ++k) {
         const std::uint64_t sequence = alarmNewest_ - listed + 1 + k;

@@ -273,9 +273,10 @@ class MachineService final : public MachineLink {
 
     // Status page: control thread only, preallocated.
     static constexpr std::size_t kAlarmKeep = 256;  ///< as the supervisor's ring
-    std::unique_ptr<std::array<AlarmEntry, kAlarmKeep>> alarmTable_;  ///< by (sequence-1) % keep
-    std::uint64_t alarmNewest_ = 0;     ///< newest sequence taken into the table
-    std::int64_t unackedLost_ = 0;      ///< unacknowledged alarms overwritten in the table
+    /// By (sequence - 1) % kAlarmKeep.
+    std::unique_ptr<std::array<AlarmEntry, kAlarmKeep>> alarmTable_;
+    std::uint64_t alarmNewest_ = 0;  ///< newest sequence taken into the table
+    std::int64_t unackedLost_ = 0;   ///< unacknowledged alarms overwritten in the table
     std::array<Alarm, 16> alarmScratch_{};
     std::array<sim::FaultRecord, sim::FaultBook::kCapacity> faultScratch_{};
     devices::LegUnits legUnits_;

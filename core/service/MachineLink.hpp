@@ -8,8 +8,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <future>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -79,7 +79,7 @@ struct SimFault {
     int channel = kSimAllChannels;
     double startAfterS = 0.0;  ///< from the moment the command is executed (simulated time)
     double durationS = std::numeric_limits<double>::infinity();  ///< infinity: until cleared
-    SimGarbageKind garbage = SimGarbageKind::NotANumber;          ///< garbage
+    SimGarbageKind garbage = SimGarbageKind::NotANumber;         ///< garbage
     double bias = 0.0;          ///< wrong: encoder counts (drives, legs), metres (tracker)
     double driftPerS = 0.0;     ///< wrong: same units per second
     double delayS = 0.0;        ///< delayed: (0, 1]
@@ -89,47 +89,65 @@ struct SimFault {
 
 /// The simulated plant's wind (mean, direction, gusts).
 struct SimWind {
-    double meanSpeedMPerS = 0.0;    ///< >= 0
-    double towardsAzimuthDeg = 0.0; ///< from global X towards Y, the way the wind blows
+    double meanSpeedMPerS = 0.0;        ///< >= 0
+    double towardsAzimuthDeg = 0.0;     ///< from global X towards Y, the way the wind blows
     double turbulenceIntensity = 0.15;  ///< gusts: sigma_u / mean speed, 0 .. 1
 };
 
 constexpr const char* toString(SimulationAction a) {
     switch (a) {
-        case SimulationAction::InjectFault: return "inject fault";
-        case SimulationAction::ClearFault: return "clear fault";
-        case SimulationAction::ClearAllFaults: return "clear all faults";
-        case SimulationAction::SetWind: return "set wind";
+        case SimulationAction::InjectFault:
+            return "inject fault";
+        case SimulationAction::ClearFault:
+            return "clear fault";
+        case SimulationAction::ClearAllFaults:
+            return "clear all faults";
+        case SimulationAction::SetWind:
+            return "set wind";
     }
     return "unknown";
 }
 constexpr const char* toString(AlarmAction a) {
     switch (a) {
-        case AlarmAction::Acknowledge: return "acknowledge";
-        case AlarmAction::AcknowledgeAll: return "acknowledge all";
+        case AlarmAction::Acknowledge:
+            return "acknowledge";
+        case AlarmAction::AcknowledgeAll:
+            return "acknowledge all";
     }
     return "unknown";
 }
 /// The configuration's spellings, as drivers/sim/FaultSpec.hpp ("cable_drives", "beam_break").
 constexpr const char* toString(SimFaultDevice d) {
     switch (d) {
-        case SimFaultDevice::CableDrives: return "cable_drives";
-        case SimFaultDevice::StewartController: return "stewart_controller";
-        case SimFaultDevice::PoseTracker: return "pose_tracker";
+        case SimFaultDevice::CableDrives:
+            return "cable_drives";
+        case SimFaultDevice::StewartController:
+            return "stewart_controller";
+        case SimFaultDevice::PoseTracker:
+            return "pose_tracker";
     }
     return "unknown";
 }
 constexpr const char* toString(SimFaultMode m) {
     switch (m) {
-        case SimFaultMode::Off: return "off";
-        case SimFaultMode::Stuck: return "stuck";
-        case SimFaultMode::Garbage: return "garbage";
-        case SimFaultMode::Wrong: return "wrong";
-        case SimFaultMode::Delayed: return "delayed";
-        case SimFaultMode::Intermittent: return "intermittent";
-        case SimFaultMode::WinchFault: return "winch_fault";
-        case SimFaultMode::LegOverload: return "leg_overload";
-        case SimFaultMode::BeamBreak: return "beam_break";
+        case SimFaultMode::Off:
+            return "off";
+        case SimFaultMode::Stuck:
+            return "stuck";
+        case SimFaultMode::Garbage:
+            return "garbage";
+        case SimFaultMode::Wrong:
+            return "wrong";
+        case SimFaultMode::Delayed:
+            return "delayed";
+        case SimFaultMode::Intermittent:
+            return "intermittent";
+        case SimFaultMode::WinchFault:
+            return "winch_fault";
+        case SimFaultMode::LegOverload:
+            return "leg_overload";
+        case SimFaultMode::BeamBreak:
+            return "beam_break";
     }
     return "unknown";
 }
@@ -138,12 +156,8 @@ constexpr const char* toString(SimGarbageKind g) {
 }
 
 struct Command {
-    enum class Kind : std::uint8_t {
-        Operator,
-        Queue,
-        Simulation,  ///< Command::simulation (simulation only)
-        Alarm,       ///< Command::alarm
-    };
+    /// Simulation: Command::simulation (simulation only); Alarm: Command::alarm.
+    enum class Kind : std::uint8_t { Operator, Queue, Simulation, Alarm };
     Kind kind = Kind::Operator;
     OperatorCommand op = OperatorCommand::EStop;
     QueueAction queue = QueueAction::Run;
@@ -152,9 +166,9 @@ struct Command {
     std::string reason;            ///< abort ("aborted by the operator" when empty)
     // Status page (simulation and alarm commands).
     SimulationAction simulation = SimulationAction::InjectFault;
-    SimFault fault;             ///< inject
-    std::uint32_t faultId = 0;  ///< clear one (ServiceSnapshot::simFaults[k].id)
-    SimWind wind;               ///< set wind
+    SimFault fault;                                ///< inject
+    std::uint32_t faultId = 0;                     ///< clear one (ServiceSnapshot::simFaults[k].id)
+    SimWind wind;                                  ///< set wind
     AlarmAction alarm = AlarmAction::Acknowledge;  ///< the alarm: Command::id (its sequence)
 
     static Command operatorCommand(OperatorCommand c) {
@@ -220,9 +234,10 @@ struct Command {
 struct CommandReply {
     bool accepted = false;
     std::string reason;   ///< empty when accepted
-    std::int64_t id = 0;  ///< add: the new entry's id; inject fault: the fault's id
+    std::int64_t id = 0;  ///< add: the new entry's id
     SupervisorState stateAfter = SupervisorState::EStop;
     double utcUnixS = 0.0;  ///< when it was executed (simulated UTC)
+    // (inject fault: `id` is the fault's id, ServiceSnapshot::simFaults[k].id)
 };
 
 using ServiceText = devices::FixedText<160>;
@@ -274,18 +289,18 @@ struct WinchStatus {
     bool enabled = false;  ///< drives powered (the supervisor's state allows it)
     bool fault = false;    ///< any channel fault bit (devices::cable_fault)
     std::uint32_t faultBits = 0;
-    bool moving = false;                ///< pulses pending on the card, or ordered this cycle
-    std::int64_t pendingPulses = 0;     ///< still to be emitted by the card
-    std::int64_t encoderCounts = 0;     ///< since homing
-    bool followingErrorKnown = false;   ///< the service does not know the controller's issued
-    double followingErrorM = 0.0;       ///< pulses yet: see the supervisor's alarms
+    bool moving = false;               ///< pulses pending on the card, or ordered this cycle
+    std::int64_t pendingPulses = 0;    ///< still to be emitted by the card
+    std::int64_t encoderCounts = 0;    ///< since homing
+    bool followingErrorKnown = false;  ///< the service does not know the controller's issued
+    double followingErrorM = 0.0;      ///< pulses yet: see the supervisor's alarms
 };
 
 /// One leg as the controller knows it (the motion controller's feedback and the last setpoint).
 struct LegStatus {
-    bool known = false;     ///< homed and answering: lengthM and followingErrorM mean something
-    double lengthM = 0.0;   ///< measured, joint to joint
-    double targetM = 0.0;   ///< the last setpoint passed by the supervisor
+    bool known = false;    ///< homed and answering: lengthM and followingErrorM mean something
+    double lengthM = 0.0;  ///< measured, joint to joint
+    double targetM = 0.0;  ///< the last setpoint passed by the supervisor
     double followingErrorM = 0.0;  ///< target - measured (0 before a setpoint)
     std::uint32_t faultBits = 0;   ///< devices::axis_fault bits
 };
@@ -336,8 +351,8 @@ struct AlarmEntry {
 /// A simulator fault (SIMULATION ONLY).
 struct SimFaultEntry {
     std::uint32_t id = 0;
-    SimFault fault;      ///< startAfterS holds the absolute start (simulated time)
-    bool acting = false; ///< acting now (else scheduled)
+    SimFault fault;       ///< startAfterS holds the absolute start (simulated time)
+    bool acting = false;  ///< acting now (else scheduled)
 };
 
 struct ServiceSnapshot {

@@ -137,8 +137,7 @@ TEST(MachineServiceStatus, TheStatusFiguresAreTheControllersAndPlausibleAndTheWi
     }
     // Tracker: locked, at its configured rate, with the simulator's latency (4 ms).
     std::printf("  tracker %.1f Hz (configured %.0f), latency %.2f ms, age %.2f ms\n",
-                s.tracker.rateHz, s.tracker.configuredRateHz, s.tracker.latencyMs,
-                s.tracker.ageMs);
+                s.tracker.rateHz, s.tracker.configuredRateHz, s.tracker.latencyMs, s.tracker.ageMs);
     EXPECT_TRUE(s.tracker.answering);
     EXPECT_EQ(s.tracker.lock, static_cast<std::uint8_t>(devices::TrackerLock::Locked));
     EXPECT_EQ(s.tracker.configuredRateHz, config.tracker.rateHz);
@@ -195,16 +194,17 @@ TEST(MachineServiceStatus, TheStatusFiguresAreTheControllersAndPlausibleAndTheWi
     r = service->submit(app::Command::setWind(storm)).get();
     ASSERT_TRUE(r.accepted) << r.reason;
     app::ServiceSnapshot windy;
-    ASSERT_TRUE(waitFor(*service, 1.0, [](const app::ServiceSnapshot& x) {
-        return x.plantWind.meanSpeedMPerS == 15.0;
-    }, &windy));
+    ASSERT_TRUE(waitFor(
+        *service, 1.0,
+        [](const app::ServiceSnapshot& x) { return x.plantWind.meanSpeedMPerS == 15.0; }, &windy));
     EXPECT_EQ(windy.plantWind.meanSpeedMPerS, 15.0);
     EXPECT_EQ(windy.plantWind.towardsAzimuthDeg, 30.0);
     EXPECT_EQ(windy.plantWind.turbulenceIntensity, 0.3);
     const Motion blown = watchMotion(*service, 3.0);
-    std::printf("  calm: wind %.2f m/s, cabin vibration %.3f mm/s; 15 m/s: wind %.2f m/s, "
-                "vibration %.3f mm/s\n",
-                still.windMPerS, still.vibrationMmPerS, blown.windMPerS, blown.vibrationMmPerS);
+    std::printf(
+        "  calm: wind %.2f m/s, cabin vibration %.3f mm/s; 15 m/s: wind %.2f m/s, "
+        "vibration %.3f mm/s\n",
+        still.windMPerS, still.vibrationMmPerS, blown.windMPerS, blown.vibrationMmPerS);
     EXPECT_LT(still.windMPerS, 0.5);
     EXPECT_GT(blown.windMPerS, 10.0);
     EXPECT_GT(blown.vibrationMmPerS, 2.0 * still.vibrationMmPerS);
@@ -290,21 +290,23 @@ TEST(MachineServiceStatus, AnInjectedWinchFaultRaisesItsAlarmFaultsTheMachineAnd
     // Acknowledge: the one alarm, then an unknown one refused, then all.
     r = service->submit(app::Command::acknowledge(static_cast<std::int64_t>(sequence))).get();
     ASSERT_TRUE(r.accepted) << r.reason;
-    ASSERT_TRUE(waitFor(*service, 1.0, [&](const app::ServiceSnapshot& x) {
-        for (int k = 0; k < x.alarmListCount; ++k)
-            if (x.alarmList[static_cast<std::size_t>(k)].sequence == sequence)
-                return x.alarmList[static_cast<std::size_t>(k)].acknowledged;
-        return false;
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        *service, 1.0,
+        [&](const app::ServiceSnapshot& x) {
+            for (int k = 0; k < x.alarmListCount; ++k)
+                if (x.alarmList[static_cast<std::size_t>(k)].sequence == sequence)
+                    return x.alarmList[static_cast<std::size_t>(k)].acknowledged;
+            return false;
+        },
+        &s));
     EXPECT_EQ(s.unacknowledgedAlarms, unackedBefore - 1);
     r = service->submit(app::Command::acknowledge(100000)).get();
     EXPECT_FALSE(r.accepted);
     EXPECT_NE(r.reason.find("no alarm 100000"), std::string::npos) << r.reason;
     r = service->submit(app::Command::acknowledgeAll()).get();
     ASSERT_TRUE(r.accepted) << r.reason;
-    ASSERT_TRUE(waitFor(*service, 1.0, [](const app::ServiceSnapshot& x) {
-        return x.unacknowledgedAlarms == 0;
-    }));
+    ASSERT_TRUE(waitFor(*service, 1.0,
+                        [](const app::ServiceSnapshot& x) { return x.unacknowledgedAlarms == 0; }));
 
     // Cleared: no fault listed; the drive's alarm stays latched until the devices are reset
     // (an e-stop and a reset: in Disabled there is nothing to reset), then the winch is
@@ -314,21 +316,23 @@ TEST(MachineServiceStatus, AnInjectedWinchFaultRaisesItsAlarmFaultsTheMachineAnd
     r = service->submit(app::Command::clearFault(s.simFaults[0].id)).get();
     EXPECT_FALSE(r.accepted);  // already gone
     std::printf("  clear again: %s\n", r.reason.c_str());
-    ASSERT_TRUE(waitFor(*service, 2.0, [](const app::ServiceSnapshot& x) {
-        return x.simFaultCount == 0;
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        *service, 2.0, [](const app::ServiceSnapshot& x) { return x.simFaultCount == 0; }, &s));
     EXPECT_TRUE(s.winches[2].fault);  // latched in the drive
     for (OperatorCommand c : {OperatorCommand::EStop, OperatorCommand::Reset}) {
         r = service->submit(app::Command::operatorCommand(c)).get();
         EXPECT_TRUE(r.accepted) << toString(c) << ": " << r.reason;
     }
-    ASSERT_TRUE(waitFor(*service, 2.0, [&](const app::ServiceSnapshot& x) {
-        if (x.winches[2].fault) return false;
-        for (int k = 0; k < x.alarmListCount; ++k)
-            if (x.alarmList[static_cast<std::size_t>(k)].sequence == sequence)
-                return !x.alarmList[static_cast<std::size_t>(k)].active;
-        return false;
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        *service, 2.0,
+        [&](const app::ServiceSnapshot& x) {
+            if (x.winches[2].fault) return false;
+            for (int k = 0; k < x.alarmListCount; ++k)
+                if (x.alarmList[static_cast<std::size_t>(k)].sequence == sequence)
+                    return !x.alarmList[static_cast<std::size_t>(k)].active;
+            return false;
+        },
+        &s));
     r = service->submit(app::Command::operatorCommand(OperatorCommand::Enable)).get();
     EXPECT_TRUE(r.accepted) << r.reason;
     EXPECT_EQ(r.stateAfter, SupervisorState::Enabled);
@@ -340,19 +344,25 @@ TEST(MachineServiceStatus, AnInjectedWinchFaultRaisesItsAlarmFaultsTheMachineAnd
     beam.durationS = 1.5;
     r = service->submit(app::Command::injectFault(beam)).get();
     ASSERT_TRUE(r.accepted) << r.reason;
-    ASSERT_TRUE(waitFor(*service, 1.0, [](const app::ServiceSnapshot& x) {
-        return x.tracker.lock == static_cast<std::uint8_t>(devices::TrackerLock::BeamBroken);
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        *service, 1.0,
+        [](const app::ServiceSnapshot& x) {
+            return x.tracker.lock == static_cast<std::uint8_t>(devices::TrackerLock::BeamBroken);
+        },
+        &s));
     EXPECT_EQ(s.simFaultCount, 1);
-    ASSERT_TRUE(waitFor(*service, 3.0, [](const app::ServiceSnapshot& x) {
-        return x.tracker.rateHz < 100.0;
-    }, &s)) << s.tracker.rateHz;
+    ASSERT_TRUE(waitFor(
+        *service, 3.0, [](const app::ServiceSnapshot& x) { return x.tracker.rateHz < 100.0; }, &s))
+        << s.tracker.rateHz;
     r = service->submit(app::Command::clearAllFaults()).get();
     ASSERT_TRUE(r.accepted) << r.reason;
-    ASSERT_TRUE(waitFor(*service, 5.0, [](const app::ServiceSnapshot& x) {
-        return x.simFaultCount == 0 &&
-               x.tracker.lock == static_cast<std::uint8_t>(devices::TrackerLock::Locked);
-    }, &s));
+    ASSERT_TRUE(waitFor(
+        *service, 5.0,
+        [](const app::ServiceSnapshot& x) {
+            return x.simFaultCount == 0 &&
+                   x.tracker.lock == static_cast<std::uint8_t>(devices::TrackerLock::Locked);
+        },
+        &s));
     service->stop();
     std::printf("  %.1f s of wall time\n", wallSince(t0));
 }

@@ -129,7 +129,8 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     auto* mode = find<QComboBox>(*page, "faultMode");
     auto* channel = find<QComboBox>(*page, "faultChannel");
     ASSERT_TRUE(device && mode && channel);
-    device->setCurrentIndex(device->findData(static_cast<int>(service::SimFaultDevice::CableDrives)));
+    device->setCurrentIndex(
+        device->findData(static_cast<int>(service::SimFaultDevice::CableDrives)));
     mode->setCurrentIndex(mode->findData(static_cast<int>(service::SimFaultMode::WinchFault)));
     ASSERT_TRUE(channel->isEnabled());
     channel->setCurrentIndex(channel->findData(2));
@@ -175,8 +176,9 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     })) << allEvents(events).toStdString();
     const QString logged = allEvents(events);
     std::printf("%s", qPrintable(logged));
-    EXPECT_TRUE(logged.contains(QStringLiteral("inject fault: cable drives, winch drive fault, "
-                                               "channel 3: accepted")));
+    EXPECT_TRUE(
+        logged.contains(QStringLiteral("inject fault: cable drives, winch drive fault, "
+                                       "channel 3: accepted")));
     EXPECT_TRUE(logged.contains(QStringLiteral("acknowledge alarm %1: accepted").arg(sequence)));
     EXPECT_TRUE(logged.contains(QStringLiteral("alarm | alarm %1").arg(sequence)));
     EXPECT_TRUE(logged.contains(QStringLiteral("state | state estop")));
@@ -223,8 +225,9 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     EXPECT_FALSE(badRecorder.persistent());
     EXPECT_FALSE(badRecorder.error().isEmpty());
     StatusPage noLog(client, badRecorder);
-    EXPECT_TRUE(find<QLabel>(noLog, "eventLogStatus")->text().contains(
-        QStringLiteral("not an SQLite database")));
+    EXPECT_TRUE(find<QLabel>(noLog, "eventLogStatus")
+                    ->text()
+                    .contains(QStringLiteral("not an SQLite database")));
     std::printf("  %s\n", qPrintable(find<QLabel>(noLog, "eventLogStatus")->text()));
     page.reset();
     recorder.reset();

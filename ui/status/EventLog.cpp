@@ -79,7 +79,8 @@ EventLog::EventLog(const std::string& path) : path_(path) {
         }
         db_->exec("PRAGMA synchronous = NORMAL", "event log");
         // The table is really there and has its columns.
-        records::sqlite::Statement check(*db_, "SELECT id, utc_unix_s, kind, text FROM events LIMIT 1");
+        records::sqlite::Statement check(*db_,
+                                         "SELECT id, utc_unix_s, kind, text FROM events LIMIT 1");
         (void)check;
     } catch (const std::runtime_error& e) {
         const std::string what = e.what();

@@ -210,8 +210,8 @@ QWidget* StatusPage::buildCables() {
 
 QWidget* StatusPage::buildLegs() {
     auto* box = new QGroupBox(tr("Platform legs"));
-    legs_ = makeTable(kLegCount, {tr("Stroke (m)"), tr("Setpoint (m)"),
-                                  tr("Following error (mm)"), tr("Fault bits")});
+    legs_ = makeTable(kLegCount, {tr("Stroke (m)"), tr("Setpoint (m)"), tr("Following error (mm)"),
+                                  tr("Fault bits")});
     name(legs_, "statusLegs", tr("Platform legs"),
          tr("Per leg: the measured length (joint to joint), the last setpoint the supervisor "
             "passed, setpoint minus measured, the motion controller's fault bits"));
@@ -260,8 +260,8 @@ QWidget* StatusPage::buildFigures() {
 
 QWidget* StatusPage::buildAlarms() {
     auto* box = new QGroupBox(tr("Alarms"));
-    alarms_ = makeTable(0, {tr("#"), tr("Time (UTC)"), tr("Severity"), tr("Axis"),
-                            tr("Condition"), tr("Acknowledged"), tr("Alarm")});
+    alarms_ = makeTable(0, {tr("#"), tr("Time (UTC)"), tr("Severity"), tr("Axis"), tr("Condition"),
+                            tr("Acknowledged"), tr("Alarm")});
     name(alarms_, "alarmList", tr("Alarm list"),
          tr("The newest alarms, newest first; unacknowledged ones in bold red"));
     alarms_->setSelectionMode(QAbstractItemView::ExtendedSelection);
@@ -352,7 +352,8 @@ QWidget* StatusPage::buildSimulation() {
     faultGarbage_ = new QComboBox;
     faultGarbage_->addItem(tr("NaN / corrupt frame"),
                            static_cast<int>(service::SimGarbageKind::NotANumber));
-    faultGarbage_->addItem(tr("out of range"), static_cast<int>(service::SimGarbageKind::OutOfRange));
+    faultGarbage_->addItem(tr("out of range"),
+                           static_cast<int>(service::SimGarbageKind::OutOfRange));
     name(faultGarbage_, "faultGarbage", tr("Garbage kind"), tr("garbage: what the feedback holds"));
     faultBias_ = spin(-1e6, 1e6, 0.0, 4, QString());
     name(faultBias_, "faultBias", tr("Fault bias"),
@@ -391,7 +392,8 @@ QWidget* StatusPage::buildSimulation() {
     name(faults_, "activeFaults", tr("Simulator faults"),
          tr("Faults acting now or scheduled, on the simulated devices"));
     clearFault_ = new QPushButton(tr("Clear"));
-    name(clearFault_, "clearFaultButton", tr("Clear selected fault"), tr("Clear the selected fault"));
+    name(clearFault_, "clearFaultButton", tr("Clear selected fault"),
+         tr("Clear the selected fault"));
     clearAllFaults_ = new QPushButton(tr("Clear all"));
     name(clearAllFaults_, "clearAllFaultsButton", tr("Clear all faults"),
          tr("Clear every simulator fault"));
@@ -416,7 +418,7 @@ void StatusPage::updateFaultForm() {
     using service::SimFaultMode;
     const auto device = static_cast<SimFaultDevice>(faultDevice_->currentData().toInt());
     // The modes this device has (drivers/sim/FaultSpec.hpp).
-    std::vector<SimFaultMode> modes = {SimFaultMode::Off,   SimFaultMode::Stuck,
+    std::vector<SimFaultMode> modes = {SimFaultMode::Off,     SimFaultMode::Stuck,
                                        SimFaultMode::Garbage, SimFaultMode::Wrong,
                                        SimFaultMode::Delayed, SimFaultMode::Intermittent};
     if (device == SimFaultDevice::CableDrives) modes.push_back(SimFaultMode::WinchFault);
@@ -463,8 +465,9 @@ void StatusPage::injectFault() {
     const QString channel = f.channel == service::kSimAllChannels
                                 ? tr("all channels")
                                 : tr("channel %1").arg(f.channel + 1);
-    client_.send(service::Command::injectFault(f),
-                 tr("inject fault: %1, %2, %3").arg(deviceText(f.device), modeText(f.mode), channel));
+    client_.send(
+        service::Command::injectFault(f),
+        tr("inject fault: %1, %2, %3").arg(deviceText(f.device), modeText(f.mode), channel));
 }
 
 void StatusPage::clearSelectedFault() {
@@ -483,11 +486,10 @@ void StatusPage::applyWind() {
     w.meanSpeedMPerS = windSpeed_->value();
     w.towardsAzimuthDeg = windDirection_->value();
     w.turbulenceIntensity = windTurbulence_->value();
-    client_.send(service::Command::setWind(w),
-                 tr("set wind: %1 m/s towards %2°, gusts %3")
-                     .arg(w.meanSpeedMPerS, 0, 'f', 2)
-                     .arg(w.towardsAzimuthDeg, 0, 'f', 1)
-                     .arg(w.turbulenceIntensity, 0, 'f', 2));
+    client_.send(service::Command::setWind(w), tr("set wind: %1 m/s towards %2°, gusts %3")
+                                                   .arg(w.meanSpeedMPerS, 0, 'f', 2)
+                                                   .arg(w.towardsAzimuthDeg, 0, 'f', 1)
+                                                   .arg(w.turbulenceIntensity, 0, 'f', 2));
 }
 
 void StatusPage::acknowledgeSelected() {
@@ -513,11 +515,10 @@ void StatusPage::showEvent(const LoggedEvent& e) {
 
 void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
     const Config& config = client_.config();
-    setText(machineState_,
-            s.stopReason.empty()
-                ? QString::fromLatin1(toString(s.state))
-                : tr("%1 (%2)").arg(QString::fromLatin1(toString(s.state)),
-                                    QString::fromUtf8(s.stopReason.c_str())));
+    setText(machineState_, s.stopReason.empty()
+                               ? QString::fromLatin1(toString(s.state))
+                               : tr("%1 (%2)").arg(QString::fromLatin1(toString(s.state)),
+                                                   QString::fromUtf8(s.stopReason.c_str())));
 
     // Cables and winches.
     for (int i = 0; i < kCableCount; ++i) {
@@ -528,9 +529,8 @@ void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
                              s.cableTensionN[k] > config.cable.maxTensionN;
         t->setForeground(outside ? QBrush(Qt::red) : QBrush());
         setCell(cables_, i, 1, w.enabled ? tr("on") : tr("off"));
-        QTableWidgetItem* f = setCell(
-            cables_, i, 2,
-            w.fault ? tr("fault 0x%1").arg(w.faultBits, 0, 16) : tr("ok"));
+        QTableWidgetItem* f =
+            setCell(cables_, i, 2, w.fault ? tr("fault 0x%1").arg(w.faultBits, 0, 16) : tr("ok"));
         f->setForeground(w.fault ? QBrush(Qt::red) : QBrush());
         setCell(cables_, i, 3, w.moving ? tr("moving") : tr("still"));
         setCell(cables_, i, 4, QString::number(w.pendingPulses));
@@ -569,17 +569,17 @@ void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
                                              .arg(p.minTensionN, 0, 'f', 1)
                                              .arg(p.maxTensionN, 0, 'f', 1)
                                        : tr("–"));
-    setText(plannerTime_, p.havePlan ? tr("%1 ms%2")
-                                           .arg(p.planMs, 0, 'f', 2)
-                                           .arg(p.usedGlobalFallback ? tr(" (global search)")
-                                                                     : QString())
-                                     : tr("–"));
-    setText(plannerWaits_, tr("%1 waits, %2 s in all, longest %3 s%4")
-                               .arg(p.waitCount)
-                               .arg(p.totalWaitS, 0, 'f', 2)
-                               .arg(p.longestWaitS, 0, 'f', 2)
-                               .arg(p.waiting ? tr("; waiting %1 s").arg(p.currentWaitS, 0, 'f', 2)
-                                              : QString()));
+    setText(plannerTime_, p.havePlan
+                              ? tr("%1 ms%2")
+                                    .arg(p.planMs, 0, 'f', 2)
+                                    .arg(p.usedGlobalFallback ? tr(" (global search)") : QString())
+                              : tr("–"));
+    setText(plannerWaits_,
+            tr("%1 waits, %2 s in all, longest %3 s%4")
+                .arg(p.waitCount)
+                .arg(p.totalWaitS, 0, 'f', 2)
+                .arg(p.longestWaitS, 0, 'f', 2)
+                .arg(p.waiting ? tr("; waiting %1 s").arg(p.currentWaitS, 0, 'f', 2) : QString()));
 
     // Alarms, newest first; unacknowledged ones stand out.
     if (alarms_->rowCount() != s.alarmListCount) alarms_->setRowCount(s.alarmListCount);
