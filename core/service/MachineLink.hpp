@@ -8,11 +8,13 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <future>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "core/catenary/ElasticCatenary.hpp"
 #include "core/devices/FixedText.hpp"
 #include "core/observations/Observation.hpp"
 #include "core/observations/ObservationQueue.hpp"
@@ -399,6 +401,8 @@ struct ServiceSnapshot {
 
     ServiceLoopTiming timing;
     std::int64_t seriesDropped = 0;  ///< samples the ring had no room for
+    /// Changes whenever the planned feed path (MachineLink::plannedFeedPath) does.
+    std::uint64_t plannedPathVersion = 0;
 
     // Status page: what the controller knows (its estimates, its devices' feedback).
     /// The controller's tension per cable: the plan's cabin-end tension at the feed's
@@ -420,6 +424,15 @@ struct ServiceSnapshot {
     SimWind plantWind;
     Vec3 plantWindVelocityMPerS = Vec3::Zero();
     Vec3 plantCabinVelocityMPerS = Vec3::Zero();  ///< the cabin's true velocity
+};
+
+/// SIMULATION ONLY: the plant's own cable geometry (its tower tops, anchors and per-cable
+/// weight and stiffness, which differ from the controller's model), so that a console can draw
+/// the plant's true cables apart from the controller's belief. Never used for control.
+struct PlantDrawing {
+    std::array<Vec3, kCableCount> towerTopsM{};
+    std::array<Vec3, kCableCount> anchorsM{};
+    std::array<CatenaryCable, kCableCount> cables{};
 };
 
 /// The service as its clients see it. Every member may be called from any thread, except
@@ -444,6 +457,11 @@ class MachineLink {
     virtual const Config& config() const = 0;
     /// The site's sky (ERFA; thread-safe: it holds no mutable state).
     virtual const sky::SkyModel& sky() const = 0;
+    /// SIMULATION ONLY (nullopt on the machine): what the console needs to draw the truth.
+    virtual std::optional<PlantDrawing> simulatedPlantDrawing() const { return std::nullopt; }
+    /// The feed path the current or next observation follows (slew included), every second of
+    /// its time, and its version (which changes with every new pick); empty before one.
+    virtual std::vector<Vec3> plannedFeedPath(std::uint64_t& version) const = 0;
 };
 
 }  // namespace m3::service
