@@ -805,13 +805,12 @@ void MachineService::collectAlarms() {
 }
 
 void MachineService::readStatusDevices() {
-    // The devices' feedback, read through the core's interfaces as the controller reads it.
+    // Every cycle: the legs' and the tracker's feedback, read through the core's interfaces as
+    // the controller reads them (the series' strokes, the tracker's rate).
     sim::SimWorld& world = session_->world();
     devices::StewartController& legs = world.stewartController();
-    devices::CableDrives& drives = world.cableDrives();
     devices::PoseTracker& tracker = world.poseTracker();
     legsAnswered_ = legs.read(legsFeedback_).ok();
-    drivesAnswered_ = drives.read(drivesFeedback_).ok();
     trackerAnswered_ = tracker.latest(trackerSample_).ok();
     // The rate counts measurements: samples delivered without lock (beam broken, searching)
     // do not count. Samples that arrived between two reads are taken to share the newest's lock.
@@ -829,7 +828,8 @@ void MachineService::fillStatus(ServiceSnapshot& s) {
     const Supervisor& supervisor = controller.supervisor();
     const double now = session_->timeS();
 
-    // Cables and winches.
+    // Cables and winches (the drives' counters read at the snapshot's rate only).
+    drivesAnswered_ = session_->world().cableDrives().read(drivesFeedback_).ok();
     const CoarsePlan* current = controller.planAt(std::max(0, c.sync.coarseIndex));
     s.tensionFromPlan = current != nullptr;
     const double midTension = 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
