@@ -75,7 +75,8 @@ gtest_discover_tests(status_event_log_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(status_page_test status_page_test.cpp)
 target_link_libraries(status_page_test PRIVATE m3_ui_status m3_machine_service GTest::gtest
                                                m3_warnings)
-target_compile_definitions(status_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(status_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 add_test(NAME status_page_offscreen COMMAND status_page_test)
 set_tests_properties(status_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")

@@ -154,6 +154,8 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
     EXPECT_EQ(find<QLabel>(*page, "unacknowledgedAlarms")->text(),
               StatusPage::tr("%n unacknowledged", nullptr, client.snapshot().unacknowledgedAlarms));
 
+    page->grab().save(QStringLiteral(M3_ARTEFACT_DIR "/status-page.png"));
+
     // Acknowledge the selected alarm.
     alarms->selectRow(row);
     find<QAbstractButton>(*page, "acknowledgeButton")->click();

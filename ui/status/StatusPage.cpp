@@ -63,6 +63,9 @@ QTableWidget* makeTable(int rows, const QStringList& headers) {
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     t->horizontalHeader()->setStretchLastSection(true);
     t->setSelectionBehavior(QAbstractItemView::SelectRows);
+    if (rows > 0)  // the six cables or legs: as tall as their rows
+        t->setFixedHeight(t->horizontalHeader()->sizeHint().height() +
+                          t->verticalHeader()->length() + 2 * t->frameWidth() + 4);
     // The corner button (select all) is a control too.
     for (QAbstractButton* corner : t->findChildren<QAbstractButton*>()) {
         corner->setAccessibleName(StatusPage::tr("Select all rows"));
@@ -179,6 +182,7 @@ void StatusPage::build() {
     left->addWidget(buildCables());
     left->addWidget(buildLegs());
     left->addWidget(buildFigures());
+    left->addStretch(1);
     right->addWidget(buildAlarms());
     right->addWidget(buildEvents());
     right->addWidget(buildSimulation());
@@ -265,6 +269,8 @@ QWidget* StatusPage::buildAlarms() {
     name(alarms_, "alarmList", tr("Alarm list"),
          tr("The newest alarms, newest first; unacknowledged ones in bold red"));
     alarms_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    for (int c = 0; c + 1 < alarms_->columnCount(); ++c)
+        alarms_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     unacknowledged_ = new QLabel;
     name(unacknowledged_, "unacknowledgedAlarms", tr("Unacknowledged alarms"),
          tr("Alarms nobody has acknowledged yet"));
