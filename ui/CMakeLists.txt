@@ -72,3 +72,12 @@ add_library(m3_ui_jog STATIC jog/JogPage.cpp jog/JogPage.hpp)
 set_target_properties(m3_ui_jog PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_jog PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_jog PUBLIC m3_ui_console core Qt6::Widgets PRIVATE m3_warnings)
+
+# The status page: the machine's figures, the alarms with acknowledge, the persistent event log
+# (SQLite), and in simulation the wind and the simulators' faults.
+add_library(m3_ui_status STATIC status/StatusPage.cpp status/StatusPage.hpp status/EventLog.cpp
+                                status/EventLog.hpp status/EventRecorder.cpp
+                                status/EventRecorder.hpp)
+set_target_properties(m3_ui_status PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_status PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_status PUBLIC m3_ui_client core Qt6::Widgets PRIVATE m3_warnings)

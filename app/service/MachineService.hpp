@@ -77,6 +77,8 @@
 #include "core/observations/ObservationRunner.hpp"
 #include "core/runtime/SpscQueue.hpp"
 #include "core/sky/Sky.hpp"
+#include "core/devices/DeviceUnits.hpp"
+#include "drivers/sim/FaultBook.hpp"
 
 namespace m3::app {
 
@@ -109,6 +111,15 @@ using service::ServiceSnapshot;
 using service::ServiceText;
 using service::kSnapshotAlarms;
 using service::JogAction;
+using service::AlarmAction;
+using service::AlarmEntry;
+using service::SimFault;
+using service::SimulationAction;
+using service::SimWind;
+
+/// The client's description of a fault as the simulators take it (start: `nowS` + startAfterS).
+sim::FaultSpec toFaultSpec(const SimFault& fault, double nowS);
+SimFault fromFaultSpec(const sim::FaultSpec& spec);
 
 class MachineService final : public MachineLink {
   public:
@@ -203,6 +214,12 @@ class MachineService final : public MachineLink {
     /// Keeps the feed path a prepared pick will follow (queue thread).
     void notePlannedPath(const obs::PreparedPick& pick);
     CommandReply refusal(const std::string& reason) const;
+    // Status page (control thread).
+    CommandResult executeSimulation(const Command& command);
+    CommandResult executeAlarm(const Command& command);
+    void collectAlarms();
+    void readStatusDevices();
+    void fillStatus(ServiceSnapshot& s);
 
     Config config_;
     MachineServiceOptions options_;
@@ -264,6 +281,28 @@ class MachineService final : public MachineLink {
     ServiceText failure_;
     std::atomic<bool> failed_{false};
     std::string failureText_;  ///< written before failed_ is set, read after
+
+    // Status page: control thread only, preallocated.
+    static constexpr std::size_t kAlarmKeep = 256;  ///< as the supervisor's ring
+    /// By (sequence - 1) % kAlarmKeep.
+    std::unique_ptr<std::array<AlarmEntry, kAlarmKeep>> alarmTable_;
+    std::uint64_t alarmNewest_ = 0;  ///< newest sequence taken into the table
+    std::int64_t unackedLost_ = 0;   ///< unacknowledged alarms overwritten in the table
+    std::array<Alarm, 16> alarmScratch_{};
+    std::array<sim::FaultRecord, sim::FaultBook::kCapacity> faultScratch_{};
+    devices::LegUnits legUnits_;
+    devices::StewartFeedback legsFeedback_{};
+    bool legsAnswered_ = false;
+    devices::CableDrivesFeedback drivesFeedback_{};
+    bool drivesAnswered_ = false;
+    devices::PoseSample trackerSample_{};
+    bool trackerAnswered_ = false;
+    std::uint64_t lastTrackerSequence_ = 0;
+    std::uint64_t lockedSamples_ = 0;  ///< measurements (locked samples) counted so far
+    std::uint64_t rateSequence_ = 0;   ///< lockedSamples_ at the rate window's start
+    double rateWindowS_ = -1.0;        ///< its simulated time (< 0: not begun)
+    double trackerRateHz_ = 0.0;
+    sim::FaultId injectedFaultId_ = 0;  ///< the newest injected fault's (its reply's id)
 };
 
 }  // namespace m3::app

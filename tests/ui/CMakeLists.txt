@@ -101,3 +101,18 @@ target_link_libraries(plots_page_test PRIVATE m3_ui_plots GTest::gtest m3_warnin
 target_compile_definitions(plots_page_test PRIVATE M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 gtest_discover_tests(plots_page_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+# The status page: its event log (no display), and the page on a real machine service
+# (offscreen).
+add_executable(status_event_log_test status_event_log_test.cpp)
+target_link_libraries(status_event_log_test PRIVATE m3_ui_status GTest::gtest GTest::gtest_main
+                                                    m3_warnings)
+gtest_discover_tests(status_event_log_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+
+add_executable(status_page_test status_page_test.cpp)
+target_link_libraries(status_page_test PRIVATE m3_ui_status m3_machine_service GTest::gtest
+                                               m3_warnings)
+target_compile_definitions(status_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
+add_test(NAME status_page_offscreen COMMAND status_page_test)
+set_tests_properties(status_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
