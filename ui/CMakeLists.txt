@@ -41,11 +41,11 @@ add_library(m3_ui_replay_model STATIC replay/ReplayRun.cpp replay/ReplayFigures.
 target_include_directories(m3_ui_replay_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_replay_model PUBLIC m3_ui_scene_model core PRIVATE m3_warnings)
 # ...and its page: the figures, a time slider, the 3D view at the scrubbed instant, room for plots.
-add_library(m3_ui_replay STATIC replay/ReplayPage.cpp replay/ReplayPage.hpp
+add_library(m3_ui_replay STATIC replay/ReplayPage.cpp replay/ReplayPage.hpp replay/ReplayPlotFrames.cpp
                                 replay/ReplayFigureText.cpp replay/ReplayFigureText.hpp)
 set_target_properties(m3_ui_replay PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_replay PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(m3_ui_replay PUBLIC m3_ui_replay_model m3_ui_scene Qt6::Widgets
+target_link_libraries(m3_ui_replay PUBLIC m3_ui_replay_model m3_ui_scene m3_ui_plots_store Qt6::Widgets
                                    PRIVATE m3_warnings)
 
 # The replay page alone on a record: for people and screenshots until the console takes it in.

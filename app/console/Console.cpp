@@ -1,12 +1,17 @@
 #include "app/console/Console.hpp"
 
 #include <chrono>
+#include <QVBoxLayout>
 #include <filesystem>
 
 #include "core/config/ConfigLoader.hpp"
 #include "ui/console/SettingsPage.hpp"
 #include "ui/jog/JogPage.hpp"
+#include "ui/plots/PlotsPage.hpp"
 #include "ui/replay/ReplayPage.hpp"
+#include "ui/replay/ReplayPlotFrames.hpp"
+#include "ui/status/EventRecorder.hpp"
+#include "ui/status/StatusPage.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 
 namespace m3::app {
@@ -45,8 +50,28 @@ Console::Console(const ConsoleOptions& options) {
             .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
             .arg(options.seed)
             .arg(QString::fromStdString(options.dataDir));
+    events_ = std::make_unique<ui::EventRecorder>(
+        *client_,
+        QString::fromStdString((std::filesystem::path(options.dataDir) / "events.sqlite").string()));
+    window_->addPage(QStringLiteral("status"), new ui::StatusPage(*client_, *events_),
+                     QObject::tr("Status"));
     window_->addPage(QStringLiteral("jog"), new ui::JogPage(*client_), QObject::tr("Jog"));
-    window_->addPage(QStringLiteral("replay"), new ui::ReplayPage(), QObject::tr("Replay"));
+    auto* replay = new ui::ReplayPage();
+    auto* replayPlots = new ui::PlotsPage(replay);
+    replayPlots->setObjectName(QStringLiteral("replayPlots"));
+    replayPlots->setWindowSeconds(ui::PlotsPage::kWholeRun);
+    replayPlots->setTensionLimits(config_.cable.minTensionN, config_.cable.maxTensionN);
+    replayPlots->setStrokeLimits(config_.stewart.legMinM, config_.stewart.legMaxM);
+    if (auto* area = qobject_cast<QVBoxLayout*>(replay->plotArea()->layout()))
+        area->insertWidget(0, replayPlots, 1);  // above the page's cursor-time label
+    QObject::connect(replay, &ui::ReplayPage::seriesLoaded, replayPlots,
+                     [replayPlots](const ui::ReplaySeries& series, double, double) {
+                         replayPlots->clear();
+                         const std::vector<ui::PlotFrame> frames = ui::replayPlotFrames(series);
+                         replayPlots->appendMany(frames);
+                         replayPlots->redrawNow();
+                     });
+    window_->addPage(QStringLiteral("replay"), replay, QObject::tr("Replay"));
     window_->addPage(QStringLiteral("settings"), new ui::SettingsPage(about),
                      QObject::tr("Settings"));
 }
@@ -55,6 +80,7 @@ Console::~Console() {
     // The window and the client first (they hold references to the service), then the
     // machine: stop() e-stops it and joins its threads.
     window_.reset();
+    events_.reset();
     client_.reset();
     service_->stop();
 }

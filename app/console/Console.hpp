@@ -11,6 +11,10 @@
 #include "ui/console/MachineClient.hpp"
 #include "ui/console/MainWindow.hpp"
 
+namespace m3::ui {
+class EventRecorder;
+}
+
 namespace m3::app {
 
 struct ConsoleOptions {
@@ -36,6 +40,7 @@ class Console {
     Config config_;
     std::unique_ptr<MachineService> service_;
     std::unique_ptr<ui::MachineClient> client_;
+    std::unique_ptr<ui::EventRecorder> events_;
     std::unique_ptr<ui::MainWindow> window_;
 };
 

@@ -6,7 +6,6 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <cmath>
-#include <limits>
 
 #include "ui/console/MachineClient.hpp"
 #include "ui/console/SceneFeeder.hpp"
@@ -93,8 +92,8 @@ PlotFrame toPlotFrame(const service::SeriesSample& s) {
     f.cabinErrorMm = s.cabinErrorMm;
     f.feedErrorMm = s.feedErrorMm;
     f.orientationErrorArcmin = s.orientationErrorArcmin;
-    f.tensionsN.fill(std::numeric_limits<float>::quiet_NaN());
-    f.legStrokesM.fill(std::numeric_limits<float>::quiet_NaN());
+    f.tensionsN = s.tensionsN;
+    f.legStrokesM = s.legStrokesM;
     f.thetaDeg = s.thetaDeg;
     f.plannerMs = s.plannerMs;
     return f;
