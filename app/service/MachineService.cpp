@@ -519,28 +519,39 @@ void MachineService::sampleSeries() {
     SeriesSample out;
     out.simTimeS = s.timeS;
     out.state = s.state;
+    // No target before the controller has a path (both are zero then: the focal surface and
+    // the cabin's workspace never pass through the origin, the reflector's vertex): no error
+    // to plot, NaN rather than the distance to the origin.
+    constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+    const bool haveCabinTarget = s.cabinTarget.head<3>().norm() > 0.0;
+    const bool haveFeedTarget = s.desiredFeed.positionM.norm() > 0.0;
     const Vec3 cabinError = truth.cabinPose.head<3>() - s.cabinTarget.head<3>();
     const Vec3 feedError = feedTrue.translation() - s.desiredFeed.positionM;
     for (int a = 0; a < 3; ++a) {
-        out.cabinErrorMm[a] = static_cast<float>(1e3 * cabinError[a]);
-        out.feedErrorMm[a] = static_cast<float>(1e3 * feedError[a]);
+        out.cabinErrorMm[a] = haveCabinTarget ? static_cast<float>(1e3 * cabinError[a]) : kNone;
+        out.feedErrorMm[a] = haveFeedTarget ? static_cast<float>(1e3 * feedError[a]) : kNone;
     }
-    out.orientationErrorArcmin = static_cast<float>(
-        std::acos(std::clamp(feedTrue.linear().col(2).dot(s.desiredFeed.axis), -1.0, 1.0)) *
-        kRadToDeg * 60.0);
+    out.orientationErrorArcmin =
+        haveFeedTarget
+            ? static_cast<float>(std::acos(std::clamp(feedTrue.linear().col(2).dot(s.desiredFeed.axis),
+                                                      -1.0, 1.0)) *
+                                 kRadToDeg * 60.0)
+            : kNone;
+    out.thetaDeg = kNone;
+    out.plannerMs = kNone;
     if (const CoarsePlan* plan = controller.planAt(s.plannedThroughIndex)) {
         out.thetaDeg = static_cast<float>(plan->thetaRad * kRadToDeg);
         out.plannerMs = static_cast<float>(plan->planMs);
     }
-    // The status page's per-cycle figures: the controller's tensions, the measured legs.
+    // The status page's per-cycle figures: the controller's tensions (its plan's; none
+    // without a plan), the measured legs.
     const CoarsePlan* current = controller.planAt(std::max(0, s.sync.coarseIndex));
-    const double midTension = 0.5 * (config_.cable.minTensionN + config_.cable.maxTensionN);
     readStatusDevices();
     const bool legsKnown = legsAnswered_ && legsFeedback_.homing == devices::HomingState::Homed;
     for (int i = 0; i < kCableCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
         out.tensionsN[k] =
-            static_cast<float>(current != nullptr ? current->tensionCabinN[k] : midTension);
+            current != nullptr ? static_cast<float>(current->tensionCabinN[k]) : kNone;
         out.legStrokesM[k] =
             legsKnown
                 ? static_cast<float>(legUnits_.lengthFromCounts(legsFeedback_.lengthCounts[k]))

@@ -151,6 +151,7 @@ TEST(MachineServiceStatus, TheStatusFiguresAreTheControllersAndPlausibleAndTheWi
     EXPECT_NEAR(s.timing.periodMsMean, 1e3 * s.controlPeriodS, 0.1 * 1e3 * s.controlPeriodS);
 
     // The series: the same tensions, the measured leg strokes, every cycle.
+    EXPECT_FALSE(s.tensionFromPlan);
     std::this_thread::sleep_for(200ms);
     std::size_t n = 0;
     bool tensionsSame = true, strokesInside = true;
@@ -158,7 +159,10 @@ TEST(MachineServiceStatus, TheStatusFiguresAreTheControllersAndPlausibleAndTheWi
         ++n;
         for (int i = 0; i < 6; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            tensionsSame = tensionsSame && x.tensionsN[k] == static_cast<float>(s.cableTensionN[k]);
+            // Without a plan the series has no tension to plot (NaN); with one, the plan's.
+            tensionsSame = tensionsSame && (s.tensionFromPlan
+                                                ? x.tensionsN[k] == static_cast<float>(s.cableTensionN[k])
+                                                : std::isnan(x.tensionsN[k]));
             strokesInside = strokesInside && x.legStrokesM[k] > config.stewart.legMinM &&
                             x.legStrokesM[k] < config.stewart.legMaxM;
         }
