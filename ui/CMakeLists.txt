@@ -25,3 +25,14 @@ add_library(m3_ui_client STATIC console/MachineClient.cpp console/MachineClient.
 set_target_properties(m3_ui_client PROPERTIES AUTOMOC ON)
 target_include_directories(m3_ui_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_ui_client PUBLIC core Qt6::Core PRIVATE m3_warnings)
+
+# The operators' observations page: sources, visibility, modes, the path preview and the queue.
+add_library(m3_ui_observations STATIC
+            observations/ObservationsCompute.cpp observations/ObservationsCompute.hpp
+            observations/ObservationsWorker.cpp observations/ObservationsWorker.hpp
+            observations/VisibilityPlot.cpp observations/VisibilityPlot.hpp
+            observations/QueueView.cpp observations/QueueView.hpp
+            observations/ObservationsPage.cpp observations/ObservationsPage.hpp)
+set_target_properties(m3_ui_observations PROPERTIES AUTOMOC ON)
+target_include_directories(m3_ui_observations PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(m3_ui_observations PUBLIC m3_ui_client core Qt6::Widgets PRIVATE m3_warnings)
