@@ -27,3 +27,22 @@ target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PRO
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The observations page. Its computations (visibility, path preview, coordinates) need no
+# display; the click-through runs the real machine service on the simulators in real time
+# (about two and a half minutes: homing, slews, preadjustments, a 25 s track) with the page
+# offscreen.
+add_executable(observations_compute_test observations_compute_test.cpp)
+target_link_libraries(observations_compute_test PRIVATE m3_ui_observations GTest::gtest
+                                                        GTest::gtest_main m3_warnings)
+target_compile_definitions(observations_compute_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(observations_compute_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(observations_page_e2e_test observations_page_e2e_test.cpp)
+target_link_libraries(observations_page_e2e_test PRIVATE m3_ui_observations m3_machine_service
+                                                         Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(observations_page_e2e_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME observations_page_e2e_offscreen COMMAND observations_page_e2e_test)
+set_tests_properties(observations_page_e2e_offscreen PROPERTIES LABELS ui TIMEOUT 600
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")

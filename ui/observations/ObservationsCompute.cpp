@@ -29,11 +29,14 @@ VisibilityCurve computeVisibility(const sky::SkyModel& sky, const sky::SourceCoo
         c.timesUnixS.reserve(n + 1);
         for (std::size_t k = 0; k <= n; ++k) {
             const double t = std::min(c.fromUnixS + static_cast<double>(k) * stepS, c.toUnixS);
-            const sky::VisibilityCheck check = sky.check(source, t);
+            // observe() and the Sun, not check(): a refused check looks ahead for the reason's
+            // "visible from" (a scan of its own for every sample).
+            const sky::Observed o = sky.observe(source, t);
+            const double sun = sky.sunSeparationDeg(source, t);
             c.timesUnixS.push_back(t);
-            c.elevationDeg.push_back(check.observed.elDeg);
-            c.sunSeparationDeg.push_back(check.sunSeparationDeg);
-            c.visible.push_back(check.visible);
+            c.elevationDeg.push_back(o.elDeg);
+            c.sunSeparationDeg.push_back(sun);
+            c.visible.push_back(o.zenithDeg <= c.maxZenithDeg && sun >= c.minSunSeparationDeg);
         }
         c.windows = sky.visibility(source, c.fromUnixS, c.toUnixS);
     } catch (const std::exception& e) {

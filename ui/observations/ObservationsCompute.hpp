@@ -22,7 +22,7 @@ struct VisibilityCurve {
     std::vector<double> timesUnixS;
     std::vector<double> elevationDeg;      ///< observed elevation at each time
     std::vector<double> sunSeparationDeg;  ///< angle from the Sun at each time
-    std::vector<bool> visible;             ///< the sky model's check at each time
+    std::vector<bool> visible;  ///< within the zenith-angle limit and far enough from the Sun
     double maxZenithDeg = 0.0;             ///< the configuration's zenith-angle limit
     double limitElevationDeg = 0.0;        ///< 90 - maxZenithDeg: the line drawn
     double minSunSeparationDeg = 0.0;
@@ -48,7 +48,7 @@ struct PathPreview {
 /// source is visible (within a day).
 PathPreview computePathPreview(const Config& config, const sky::SkyModel& sky,
                                const obs::Observation& observation, double nowUnixS,
-                               double spacingM = 0.01);
+                               double spacingM = 0.002);
 
 /// Source coordinates as the command line takes them (m3ctl --ra/--dec): ICRS (J2000)
 /// degrees, plain decimal numbers, 0 <= RA < 360, -90 <= Dec <= 90. False with the reason
