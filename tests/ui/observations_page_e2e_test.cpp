@@ -15,7 +15,6 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
-#include <QMimeData>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTest>
@@ -432,11 +431,7 @@ TEST_F(ObservationsPageOnTheSimulators, ReorderByButtonsAndByADrop) {
     QueueTable* table = queue().table();
     queue().selectId(b);
     const QRect target = table->visualItemRect(table->item(queue().rowOf(a), QueueView::Source));
-    QMimeData mime;
-    mime.setData(QStringLiteral("application/x-qabstractitemmodeldatalist"), QByteArray());
-    QDropEvent drop(QPointF(target.center()), Qt::MoveAction, &mime, Qt::LeftButton,
-                    Qt::NoModifier);
-    QApplication::sendEvent(table->viewport(), &drop);
+    table->dropCurrentRowAt(target.center());
     ASSERT_TRUE(waitUntil(5.0, [&] { return queue().rowOf(b) < queue().rowOf(a); }));
     EXPECT_EQ(queuedOrder(), (std::vector<std::int64_t>{b, a}));
 

@@ -48,12 +48,16 @@ QColor stateColour(obs::State state, bool held) {
 }  // namespace
 
 void QueueTable::dropEvent(QDropEvent* event) {
-    const int to = rowAt(event->position().toPoint().y());
-    const int from = currentRow();
     // The view is rebuilt from the queue when the moves come back: nothing is moved here (a
     // copy action, so that the drag's source does not remove its row either).
     event->setDropAction(Qt::CopyAction);
     event->accept();
+    dropCurrentRowAt(event->position().toPoint());
+}
+
+void QueueTable::dropCurrentRowAt(const QPoint& viewportPos) {
+    const int to = rowAt(viewportPos.y());
+    const int from = currentRow();
     if (from >= 0 && from != to) emit rowDropped(from, to);
 }
 

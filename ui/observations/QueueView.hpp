@@ -22,6 +22,9 @@ class QueueTable : public QTableWidget {
     Q_OBJECT
   public:
     using QTableWidget::QTableWidget;
+    /// What a drop at a point of the viewport does with the current row (dropEvent calls it;
+    /// tests too, as an offscreen platform has no drag and drop to drive).
+    void dropCurrentRowAt(const QPoint& viewportPos);
   signals:
     /// A row dragged onto another (toRow -1: below the last).
     void rowDropped(int fromRow, int toRow);
