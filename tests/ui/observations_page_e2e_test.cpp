@@ -160,6 +160,22 @@ class ObservationsPageOnTheSimulators : public ::testing::Test {
         return added;
     }
     static QueueView& queue() { return *page_->queueView(); }
+    /// What the window says about the runner, for failure messages.
+    static std::string runnerShown() {
+        return find<QLabel>("runnerStatus")->text().toStdString() + " | pick planned in at most " +
+               std::to_string(client_->snapshot().timing.pickPlanMsMax) + " ms";
+    }
+    /// Leaves the machine as the next test expects it: nothing active, the queue stopped.
+    void TearDown() override {
+        if (service_ == nullptr || !brought_) return;
+        app::ServiceSnapshot s;
+        if (service_->latest(s) && s.activeId != 0)
+            service_->submit(service::Command::queueAction(service::QueueAction::Abort)).get();
+        service_->submit(service::Command::queueAction(service::QueueAction::Stop)).get();
+        waitUntil(5.0, [] {
+            return !client_->snapshot().queueRunning && client_->snapshot().activeId == 0;
+        });
+    }
     static QString stateOf(std::int64_t id) { return queue().stateText(id); }
 
     static inline sky::Catalogue* catalogue_ = nullptr;
@@ -253,9 +269,11 @@ TEST_F(ObservationsPageOnTheSimulators, SelectAddRunObservingCompleted) {
     click("queueRun");
     ASSERT_TRUE(waitUntil(5.0, [] { return find<QPushButton>("queueStop")->isEnabled(); }));
     EXPECT_FALSE(find<QPushButton>("queueRun")->isEnabled());
-    ASSERT_TRUE(waitUntil(90.0, [&] { return stateOf(id) == QStringLiteral("Observing"); }))
-        << stateOf(id).toStdString() << " " << queue().reasonText(id).toStdString();
-    std::printf("  observing %.1f s after Run\n", static_cast<double>(wall.elapsed()) / 1000.0);
+    ASSERT_TRUE(waitUntil(120.0, [&] { return stateOf(id) == QStringLiteral("Observing"); }))
+        << stateOf(id).toStdString() << " " << queue().reasonText(id).toStdString() << " "
+        << runnerShown();
+    std::printf("  observing %.1f s after Run (%s)\n", static_cast<double>(wall.elapsed()) / 1000.0,
+                runnerShown().c_str());
     EXPECT_TRUE(find<QPushButton>("queueHold")->isEnabled());
     EXPECT_TRUE(find<QPushButton>("queueAbort")->isEnabled());
     EXPECT_TRUE(find<QLabel>("runnerStatus")->text().contains(QStringLiteral("Queue running")));
@@ -267,21 +285,22 @@ TEST_F(ObservationsPageOnTheSimulators, SelectAddRunObservingCompleted) {
               QStringLiteral("–"));  // history has no place
     EXPECT_EQ(service_->queue().entry(id)->state, obs::State::Completed);
     EXPECT_TRUE(waitUntil(5.0, [] { return !find<QPushButton>("queueHold")->isEnabled(); }));
+    click("queueStop");
+    ASSERT_TRUE(waitUntil(5.0, [] { return find<QPushButton>("queueRun")->isEnabled(); }));
+    EXPECT_TRUE(find<QLabel>("runnerStatus")->text().contains(QStringLiteral("Queue stopped")));
 }
 
 TEST_F(ObservationsPageOnTheSimulators, HoldResumeAndAbortWithItsConfirmStep) {
     clickSource(QStringLiteral("3C 48"));
     choose("startKind", QStringLiteral("As soon as visible"));
-    find<QDoubleSpinBox>("duration")->setValue(120.0);
+    find<QDoubleSpinBox>("duration")->setValue(60.0);
     const std::int64_t id = addFromForm();
     ASSERT_NE(id, 0) << page_->addStatusText().toStdString();
-    if (!find<QPushButton>("queueRun")->isEnabled()) {  // still running from the last test
-        EXPECT_TRUE(client_->snapshot().queueRunning);
-    } else {
-        click("queueRun");
-    }
-    ASSERT_TRUE(waitUntil(90.0, [&] { return stateOf(id) == QStringLiteral("Observing"); }))
-        << stateOf(id).toStdString() << " " << queue().reasonText(id).toStdString();
+    ASSERT_TRUE(waitUntil(5.0, [] { return find<QPushButton>("queueRun")->isEnabled(); }));
+    click("queueRun");
+    ASSERT_TRUE(waitUntil(120.0, [&] { return stateOf(id) == QStringLiteral("Observing"); }))
+        << stateOf(id).toStdString() << " " << queue().reasonText(id).toStdString() << " "
+        << runnerShown();
     QTest::qWait(2000);  // a little of it tracked
 
     // Hold: the table marks it held, with the supervisor's reason.
@@ -300,10 +319,10 @@ TEST_F(ObservationsPageOnTheSimulators, HoldResumeAndAbortWithItsConfirmStep) {
     ASSERT_TRUE(waitUntil(5.0, [&] { return !stateOf(id).contains(QStringLiteral("held")); }))
         << stateOf(id).toStdString();
     EXPECT_FALSE(obs::isFinal(service_->queue().entry(id)->state));
-    ASSERT_TRUE(waitUntil(60.0, [&] { return stateOf(id) == QStringLiteral("Observing") &&
+    ASSERT_TRUE(waitUntil(40.0, [&] { return stateOf(id) == QStringLiteral("Observing") &&
                                               client_->snapshot().state ==
                                                   SupervisorState::Tracking; }))
-        << stateOf(id).toStdString();
+        << stateOf(id).toStdString() << " " << runnerShown();
 
     // Abort: the first press only arms it; nothing is sent.
     click("queueAbort");

@@ -100,6 +100,8 @@ ObservationsPage::ObservationsPage(MachineClient& client, const sky::Catalogue& 
     connect(&client_, &MachineClient::snapshotUpdated, this, &ObservationsPage::onSnapshot);
     updateModeParams();
     updateStartField();
+    add_->setEnabled(false);  // until a source is selected
+    preview_->setEnabled(false);
 }
 
 ObservationsPage::~ObservationsPage() {
@@ -354,6 +356,8 @@ double ObservationsPage::nowUnixS() const {
 void ObservationsPage::onSourceSelected() {
     const std::optional<sky::SourceCoordinates> source = selectedSource();
     ++visibilityRequest_;
+    add_->setEnabled(source.has_value());
+    preview_->setEnabled(source.has_value());
     if (!source) {
         plot_->clearCurve(tr("Select a source to see its visibility"));
         visibilitySummary_->clear();
