@@ -54,3 +54,11 @@ target_compile_definitions(observations_queue_view_test PRIVATE M3_SOURCE_DIR="$
 add_test(NAME observations_queue_view_offscreen COMMAND observations_queue_view_test)
 set_tests_properties(observations_queue_view_offscreen PROPERTIES LABELS ui TIMEOUT 120
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+add_executable(observations_page_test observations_page_test.cpp)
+target_link_libraries(observations_page_test PRIVATE m3_ui_observations Qt6::Test GTest::gtest
+                                                     m3_warnings)
+target_compile_definitions(observations_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME observations_page_offscreen COMMAND observations_page_test)
+set_tests_properties(observations_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
