@@ -213,6 +213,8 @@ TEST_F(QueueViewScripted, ADropSendsAsManyMovesAsItTakesAndOnlyForQueuedEntries)
     drop(2, 3);  // one down
     ASSERT_TRUE(waitUntil(2.0, [&] { return queueCommands(QueueAction::MoveDown).size() == 1; }));
     EXPECT_EQ(queueCommands(QueueAction::MoveDown).front().id, 2);
+    // Its reply shown before the next drop (so that it cannot overwrite that one's message).
+    ASSERT_TRUE(waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("Move 2 down: done")); }));
     link_.clearCommands();
     drop(2, 1);  // onto the active one: refused by the view, nothing sent
     QTest::qWait(200);
