@@ -188,6 +188,9 @@ class ObservationsPageOnTheSimulators : public ::testing::Test {
 
 TEST_F(ObservationsPageOnTheSimulators, SelectAddRunObservingCompleted) {
     // Search: the filter keeps 3C 48 and hides the rest of what does not match.
+    // Nothing selected yet: nothing to add or preview.
+    EXPECT_FALSE(find<QPushButton>("addToQueue")->isEnabled());
+    EXPECT_FALSE(find<QPushButton>("previewPath")->isEnabled());
     type("sourceSearch", QStringLiteral("3c48"));
     auto* list = find<QTreeWidget>("sourceList");
     int shown = 0;
