@@ -133,20 +133,20 @@ TEST(ObservationsPreview, AnOnOffGoesToTheOffPositionAndAMapThatCannotFitSaysWhy
     };
     double offBest = 1e9;
     for (double t = *o.startUnixS; t < *o.startUnixS + 150.0; t += 5.0)
-        offBest = std::min(offBest, nearest(sky::feedForAxis(config.reflector,
-                                                             obs::offsetAxis(sky, o.source,
-                                                                             o.onOff.frame, 0.5,
-                                                                             0.0, t))
-                                                .positionM));
+        offBest = std::min(
+            offBest,
+            nearest(sky::feedForAxis(config.reflector,
+                                     obs::offsetAxis(sky, o.source, o.onOff.frame, 0.5, 0.0, t))
+                        .positionM));
     EXPECT_LT(offBest, 2e-3);
     // ... and not through an off position on the other side.
     double wrongSide = 1e9;
     for (double t = *o.startUnixS; t < *o.startUnixS + 150.0; t += 5.0)
-        wrongSide = std::min(wrongSide, nearest(sky::feedForAxis(config.reflector,
-                                                                 obs::offsetAxis(sky, o.source,
-                                                                                 o.onOff.frame,
-                                                                                 -0.5, 0.0, t))
-                                                    .positionM));
+        wrongSide = std::min(
+            wrongSide,
+            nearest(sky::feedForAxis(config.reflector,
+                                     obs::offsetAxis(sky, o.source, o.onOff.frame, -0.5, 0.0, t))
+                        .positionM));
     EXPECT_GT(wrongSide, 0.05);
     const Vec3 on =
         sky::feedForAxis(config.reflector, sky.observe(o.source, *o.startUnixS).axis).positionM;
@@ -175,8 +175,7 @@ TEST(ObservationsCoordinates, DegreesAsTheCommandLineTakesThemAndEveryRefusalSay
     EXPECT_DOUBLE_EQ(c.decDeg, 90.0);
 
     const sky::SourceCoordinates before = c;
-    const auto refused = [&](const char* ra, const char* dec, const char* field,
-                             const char* what) {
+    const auto refused = [&](const char* ra, const char* dec, const char* field, const char* what) {
         std::string why;
         sky::SourceCoordinates out = before;
         EXPECT_FALSE(parseSourceCoordinates("x", ra, dec, out, why)) << ra << " " << dec;

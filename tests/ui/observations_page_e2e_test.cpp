@@ -82,8 +82,8 @@ class ObservationsPageOnTheSimulators : public ::testing::Test {
         options.session.seed = 3;
         options.utcStartUnixS = transitUnixS_ - 60.0;
         options.queuePath = (test::ScratchFiles::freshDir("queue") / "queue.sqlite").string();
-        service_ = new app::MachineService(
-            config, sim::loadSimSettings(test::defaultConfigPath()), options);
+        service_ = new app::MachineService(config, sim::loadSimSettings(test::defaultConfigPath()),
+                                           options);
         service_->start();
         client_ = new MachineClient(*service_);
         page_ = new ObservationsPage(*client_, *catalogue_);
@@ -206,9 +206,8 @@ TEST_F(ObservationsPageOnTheSimulators, SelectAddRunObservingCompleted) {
 
     // Its visibility arrives from the worker thread: the curve is the service's sky's.
     VisibilityPlot* plot = page_->visibilityPlot();
-    ASSERT_TRUE(waitUntil(10.0, [&] {
-        return plot->hasCurve() && plot->curve().source.name == "3C 48";
-    }));
+    ASSERT_TRUE(
+        waitUntil(10.0, [&] { return plot->hasCurve() && plot->curve().source.name == "3C 48"; }));
     const VisibilityCurve& c = plot->curve();
     EXPECT_DOUBLE_EQ(c.limitElevationDeg, 90.0 - client_->config().reflector.maxZenithDeg);
     for (std::size_t k : {std::size_t{0}, c.timesUnixS.size() / 2, c.timesUnixS.size() - 1})
@@ -225,8 +224,8 @@ TEST_F(ObservationsPageOnTheSimulators, SelectAddRunObservingCompleted) {
     {
         double shownStart = 0.0;
         std::string error;
-        ASSERT_TRUE(sky::parseIso8601(find<QLineEdit>("startUtc")->text().toStdString(),
-                                      shownStart, error))
+        ASSERT_TRUE(
+            sky::parseIso8601(find<QLineEdit>("startUtc")->text().toStdString(), shownStart, error))
             << error;
         EXPECT_NEAR(shownStart, client_->snapshot().utcUnixS + 120.0, 3.0);
     }
@@ -312,7 +311,8 @@ TEST_F(ObservationsPageOnTheSimulators, HoldResumeAndAbortWithItsConfirmStep) {
     ASSERT_TRUE(waitUntil(5.0, [&] { return stateOf(id).contains(QStringLiteral("held")); }))
         << stateOf(id).toStdString();
     EXPECT_EQ(stateOf(id), QStringLiteral("Observing (held)"));
-    EXPECT_TRUE(queue().reasonText(id).contains(QStringLiteral("hold"))) << queue().reasonText(id).toStdString();
+    EXPECT_TRUE(queue().reasonText(id).contains(QStringLiteral("hold")))
+        << queue().reasonText(id).toStdString();
     EXPECT_TRUE(find<QPushButton>("queueResume")->isEnabled());
     EXPECT_FALSE(find<QPushButton>("queueHold")->isEnabled());
     QTest::qWait(1000);
@@ -322,9 +322,11 @@ TEST_F(ObservationsPageOnTheSimulators, HoldResumeAndAbortWithItsConfirmStep) {
     ASSERT_TRUE(waitUntil(5.0, [&] { return !stateOf(id).contains(QStringLiteral("held")); }))
         << stateOf(id).toStdString();
     EXPECT_FALSE(obs::isFinal(service_->queue().entry(id)->state));
-    ASSERT_TRUE(waitUntil(40.0, [&] { return stateOf(id) == QStringLiteral("Observing") &&
-                                              client_->snapshot().state ==
-                                                  SupervisorState::Tracking; }))
+    ASSERT_TRUE(waitUntil(40.0,
+                          [&] {
+                              return stateOf(id) == QStringLiteral("Observing") &&
+                                     client_->snapshot().state == SupervisorState::Tracking;
+                          }))
         << stateOf(id).toStdString() << " " << runnerShown();
 
     // Abort: the first press only arms it; nothing is sent.
@@ -372,7 +374,8 @@ TEST_F(ObservationsPageOnTheSimulators, RefusedAddsAndCoordinatesShowTheirReason
     type("sourceSearch", QStringLiteral("Sgr A"));
     clickSource(QStringLiteral("Sgr A*"));
     choose("startKind", QStringLiteral("At UTC"));
-    type("startUtc", QString::fromStdString(sky::formatIso8601(client_->snapshot().utcUnixS + 300.0)));
+    type("startUtc",
+         QString::fromStdString(sky::formatIso8601(client_->snapshot().utcUnixS + 300.0)));
     find<QDoubleSpinBox>("duration")->setValue(60.0);
     EXPECT_EQ(addFromForm(), 0);
     EXPECT_TRUE(page_->addStatusText().startsWith(QStringLiteral("Refused")))
@@ -440,7 +443,8 @@ TEST_F(ObservationsPageOnTheSimulators, ReorderByButtonsAndByADrop) {
 
     // A stale click (the button off, the slot still reached): the core's refusal is shown.
     queue().moveSelectedUp();
-    ASSERT_TRUE(waitUntil(5.0, [] { return queue().statusText().contains(QStringLiteral("refused")); }));
+    ASSERT_TRUE(
+        waitUntil(5.0, [] { return queue().statusText().contains(QStringLiteral("refused")); }));
     std::printf("  %s\n", queue().statusText().toStdString().c_str());
     EXPECT_EQ(queuedOrder(), (std::vector<std::int64_t>{b, a}));
 

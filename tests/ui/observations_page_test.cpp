@@ -21,8 +21,8 @@
 namespace m3::ui {
 namespace {
 
-using test::ScriptedLink;
 using service::QueueAction;
+using test::ScriptedLink;
 
 template <typename Pred>
 bool waitUntil(double timeoutS, Pred pred) {
@@ -183,15 +183,18 @@ TEST_F(ObservationsPageScripted, TheAddsReplyIsShownWithTheCoresReason) {
         r.accepted = c.observation.durationS < 100.0;
         r.id = r.accepted ? 7 : 0;
         if (!r.accepted)
-            r.reason = "outside the workspace: cable robot: tension on cable 3 under 200 N, on "
-                       "source at 02:10 into the observation";
+            r.reason =
+                "outside the workspace: cable robot: tension on cable 3 under 200 N, on "
+                "source at 02:10 into the observation";
         return r;
     });
     ASSERT_TRUE(page_->selectSource(QStringLiteral("Cas A")));
     qint64 added = 0;
     QString refused;
-    QObject::connect(page_.get(), &ObservationsPage::observationAdded, [&](qint64 id) { added = id; });
-    QObject::connect(page_.get(), &ObservationsPage::addRefused, [&](const QString& r) { refused = r; });
+    QObject::connect(page_.get(), &ObservationsPage::observationAdded,
+                     [&](qint64 id) { added = id; });
+    QObject::connect(page_.get(), &ObservationsPage::addRefused,
+                     [&](const QString& r) { refused = r; });
     find<QDoubleSpinBox>("duration")->setValue(600.0);
     QTest::mouseClick(find<QPushButton>("addToQueue"), Qt::LeftButton);
     ASSERT_TRUE(waitUntil(2.0, [&] { return !refused.isEmpty(); }));
@@ -227,7 +230,7 @@ TEST_F(ObservationsPageScripted, ASourceByCoordinatesJoinsTheListSelectedOrSaysW
 TEST_F(ObservationsPageScripted, OnlyTheNewestSelectionsVisibilityIsShownAndThePreviewIsEmitted) {
     QStringList shown;
     QObject::connect(page_.get(), &ObservationsPage::visibilityShown,
-            [&](const QString& name) { shown << name; });
+                     [&](const QString& name) { shown << name; });
     ASSERT_TRUE(page_->selectSource(QStringLiteral("Cas A")));
     ASSERT_TRUE(page_->selectSource(QStringLiteral("3C 286")));  // before Cas A's came back
     ASSERT_TRUE(waitUntil(10.0, [&] { return !shown.isEmpty(); }));
@@ -236,18 +239,19 @@ TEST_F(ObservationsPageScripted, OnlyTheNewestSelectionsVisibilityIsShownAndTheP
     const VisibilityCurve& c = page_->visibilityPlot()->curve();
     EXPECT_EQ(c.source.name, "3C 286");
     EXPECT_DOUBLE_EQ(c.nowUnixS, utc("2026-12-18T01:00:00Z"));  // the machine's UTC
-    EXPECT_NEAR(c.elevationDeg.front(),
-                link_.sky().observe(c.source, c.timesUnixS.front()).elDeg, 1e-9);
+    EXPECT_NEAR(c.elevationDeg.front(), link_.sky().observe(c.source, c.timesUnixS.front()).elDeg,
+                1e-9);
     EXPECT_TRUE(find<QLabel>("visibilitySummary")->text().contains(QStringLiteral("3C 286")));
 
     std::vector<Vec3> path;
     QObject::connect(page_.get(), &ObservationsPage::previewPath,
-            [&](const std::vector<Vec3>& p) { path = p; });
+                     [&](const std::vector<Vec3>& p) { path = p; });
     choose("startKind", QStringLiteral("At UTC"));
     type("startUtc", QStringLiteral("2026-12-18T01:10:00Z"));
     find<QDoubleSpinBox>("duration")->setValue(30.0);
     QTest::mouseClick(find<QPushButton>("previewPath"), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil(10.0, [&] { return !path.empty(); })) << page_->previewStatusText().toStdString();
+    ASSERT_TRUE(waitUntil(10.0, [&] { return !path.empty(); }))
+        << page_->previewStatusText().toStdString();
     const Config& config = link_.config();
     const Vec3 expected =
         sky::feedForAxis(config.reflector,
@@ -262,9 +266,8 @@ TEST_F(ObservationsPageScripted, OnlyTheNewestSelectionsVisibilityIsShownAndTheP
     find<QDoubleSpinBox>("mapHeight")->setValue(0.1);
     find<QDoubleSpinBox>("rowSpacing")->setValue(0.2);
     QTest::mouseClick(find<QPushButton>("previewPath"), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil(10.0, [&] {
-        return page_->previewStatusText().startsWith(QStringLiteral("No path"));
-    }));
+    ASSERT_TRUE(waitUntil(
+        10.0, [&] { return page_->previewStatusText().startsWith(QStringLiteral("No path")); }));
     EXPECT_TRUE(page_->previewStatusText().contains(QStringLiteral("row spacing")));
     EXPECT_TRUE(path.empty());
 }

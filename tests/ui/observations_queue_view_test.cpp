@@ -49,11 +49,10 @@ class QueueViewScripted : public ::testing::Test {
         observing_.activeState = obs::State::Observing;
         observing_.runnerPhase = obs::RunnerPhase::Moving;
         observing_.state = SupervisorState::Tracking;
-        entries_ = {entry(1, obs::State::Observing, 1, "3C 286"),
-                    entry(2, obs::State::Queued, 2, "3C 48"),
-                    entry(3, obs::State::Queued, 3, "Cyg A"),
-                    entry(5, obs::State::Queued, 4, "M31"),
-                    entry(4, obs::State::Completed, 0, "Cas A")};
+        entries_ = {
+            entry(1, obs::State::Observing, 1, "3C 286"), entry(2, obs::State::Queued, 2, "3C 48"),
+            entry(3, obs::State::Queued, 3, "Cyg A"), entry(5, obs::State::Queued, 4, "M31"),
+            entry(4, obs::State::Completed, 0, "Cas A")};
         link_.set(observing_, entries_);
         client_ = std::make_unique<MachineClient>(link_);
         client_->setPollIntervalMs(10);
@@ -128,7 +127,8 @@ TEST_F(QueueViewScripted, TheTableShowsEachEntryAndTheButtonsFollowTheSnapshotAn
     held.state = SupervisorState::Holding;
     held.stopReason.assign("holding: operator hold");
     link_.set(held, entries_);
-    ASSERT_TRUE(waitUntil(2.0, [&] { return view_->stateText(1) == QStringLiteral("Observing (held)"); }));
+    ASSERT_TRUE(
+        waitUntil(2.0, [&] { return view_->stateText(1) == QStringLiteral("Observing (held)"); }));
     EXPECT_EQ(view_->reasonText(1), QStringLiteral("holding: operator hold"));
     EXPECT_FALSE(button("queueHold")->isEnabled());
     EXPECT_TRUE(button("queueResume")->isEnabled());
@@ -139,7 +139,8 @@ TEST_F(QueueViewScripted, TheTableShowsEachEntryAndTheButtonsFollowTheSnapshotAn
     std::vector<obs::QueueEntry> queued = {entry(2, obs::State::Queued, 1, "3C 48")};
     link_.set(idle, queued);
     client_->refreshQueue();
-    ASSERT_TRUE(waitUntil(2.0, [&] { return button("queueRun")->isEnabled() && t->rowCount() == 1; }));
+    ASSERT_TRUE(
+        waitUntil(2.0, [&] { return button("queueRun")->isEnabled() && t->rowCount() == 1; }));
     EXPECT_FALSE(button("queueStop")->isEnabled());
     EXPECT_FALSE(button("queueHold")->isEnabled());
     EXPECT_FALSE(button("queueResume")->isEnabled());
@@ -185,7 +186,8 @@ TEST_F(QueueViewScripted, ARefusedCommandShowsTheCoresReason) {
     });
     view_->selectId(2);
     view_->moveSelectedUp();  // a stale click: the button is off, the slot still reached
-    ASSERT_TRUE(waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("refused")); }));
+    ASSERT_TRUE(
+        waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("refused")); }));
     EXPECT_TRUE(view_->statusText().contains(
         QStringLiteral("observation 2 is the first queued one; it cannot move up")))
         << view_->statusText().toStdString();
@@ -193,7 +195,8 @@ TEST_F(QueueViewScripted, ARefusedCommandShowsTheCoresReason) {
     EXPECT_EQ(queueCommands(QueueAction::MoveUp).front().id, 2);
     // An accepted one says so.
     QTest::mouseClick(button("queueHold"), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("Hold: done")); }));
+    ASSERT_TRUE(
+        waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("Hold: done")); }));
 }
 
 TEST_F(QueueViewScripted, ADropSendsAsManyMovesAsItTakesAndOnlyForQueuedEntries) {
@@ -214,7 +217,8 @@ TEST_F(QueueViewScripted, ADropSendsAsManyMovesAsItTakesAndOnlyForQueuedEntries)
     ASSERT_TRUE(waitUntil(2.0, [&] { return queueCommands(QueueAction::MoveDown).size() == 1; }));
     EXPECT_EQ(queueCommands(QueueAction::MoveDown).front().id, 2);
     // Its reply shown before the next drop (so that it cannot overwrite that one's message).
-    ASSERT_TRUE(waitUntil(2.0, [&] { return view_->statusText().contains(QStringLiteral("Move 2 down: done")); }));
+    ASSERT_TRUE(waitUntil(
+        2.0, [&] { return view_->statusText().contains(QStringLiteral("Move 2 down: done")); }));
     link_.clearCommands();
     drop(2, 1);  // onto the active one: refused by the view, nothing sent
     QTest::qWait(200);

@@ -59,7 +59,8 @@ PathPreview computePathPreview(const Config& config, const sky::SkyModel& sky,
         if (observation.startUnixS) {
             start = *observation.startUnixS;
         } else {
-            const std::optional<double> next = sky.nextVisible(observation.source, nowUnixS, 86400.0);
+            const std::optional<double> next =
+                sky.nextVisible(observation.source, nowUnixS, 86400.0);
             if (!next) {
                 out.error = "not visible within a day";
                 return out;
@@ -117,11 +118,11 @@ bool parseSourceCoordinates(const std::string& name, const std::string& raText,
                             const std::string& decText, sky::SourceCoordinates& out,
                             std::string& error) {
     sky::SourceCoordinates c;
-    if (!parseIn("RA", trimmed(raText), 0.0, false, 360.0, "0 <= RA < 360 deg, ICRS J2000",
-                 c.raDeg, error))
+    if (!parseIn("RA", trimmed(raText), 0.0, false, 360.0, "0 <= RA < 360 deg, ICRS J2000", c.raDeg,
+                 error))
         return false;
-    if (!parseIn("Dec", trimmed(decText), -90.0, true, 90.0, "-90 .. 90 deg, ICRS J2000",
-                 c.decDeg, error))
+    if (!parseIn("Dec", trimmed(decText), -90.0, true, 90.0, "-90 .. 90 deg, ICRS J2000", c.decDeg,
+                 error))
         return false;
     c.name = trimmed(name);
     if (c.name.empty()) c.name = "RA " + formatNumber(c.raDeg) + " Dec " + formatNumber(c.decDeg);

@@ -22,9 +22,9 @@ struct VisibilityCurve {
     std::vector<double> timesUnixS;
     std::vector<double> elevationDeg;      ///< observed elevation at each time
     std::vector<double> sunSeparationDeg;  ///< angle from the Sun at each time
-    std::vector<bool> visible;  ///< within the zenith-angle limit and far enough from the Sun
-    double maxZenithDeg = 0.0;             ///< the configuration's zenith-angle limit
-    double limitElevationDeg = 0.0;        ///< 90 - maxZenithDeg: the line drawn
+    std::vector<bool> visible;       ///< within the zenith-angle limit and far enough from the Sun
+    double maxZenithDeg = 0.0;       ///< the configuration's zenith-angle limit
+    double limitElevationDeg = 0.0;  ///< 90 - maxZenithDeg: the line drawn
     double minSunSeparationDeg = 0.0;
     /// The windows the sky model finds in [fromUnixS, toUnixS], edges to 0.1 s.
     std::vector<sky::VisibilityWindow> windows;

@@ -138,8 +138,9 @@ QWidget* ObservationsPage::buildSources() {
                      tr("Right ascension in degrees, 0 <= RA < 360 (as m3ctl --ra)"));
     coordDec_ = named(new QLineEdit, "coordDec", tr("Declination"),
                       tr("Declination in degrees, -90 .. 90 (as m3ctl --dec)"));
-    coordAdd_ = named(new QPushButton(tr("Add source")), "coordAdd", tr("Add source by coordinates"),
-                      tr("Put the source into the list and select it (Return in a field)"));
+    coordAdd_ =
+        named(new QPushButton(tr("Add source")), "coordAdd", tr("Add source by coordinates"),
+              tr("Put the source into the list and select it (Return in a field)"));
     coordError_ = named(new QLabel, "coordError", tr("Coordinate error"),
                         tr("Why the coordinates were refused"));
     coordError_->setWordWrap(true);
@@ -195,8 +196,7 @@ QWidget* ObservationsPage::buildForm() {
     startUtc_ = named(new QLineEdit, "startUtc", tr("Start UTC"),
                       tr("ISO 8601 with its zone, e.g. 2026-12-18T01:05:00Z (a time without a "
                          "zone is refused)"));
-    duration_ = named(doubleSpin(1.0, 86400.0, 60.0, 1, 10.0, tr(" s")), "duration",
-                      tr("Duration"),
+    duration_ = named(doubleSpin(1.0, 86400.0, 60.0, 1, 10.0, tr(" s")), "duration", tr("Duration"),
                       tr("Seconds on source (on-off: all phases; OTF: the window the map must "
                          "fit in)"));
 
@@ -204,9 +204,9 @@ QWidget* ObservationsPage::buildForm() {
                         tr("The parameters of the chosen mode"));
     modeParams_->addWidget(new QLabel(tr("No further parameters")));
     auto* onoff = new QWidget;
-    offOffset_ = named(doubleSpin(-10.0, 10.0, 1.0, 3, 0.1, tr("°")), "offOffset",
-                       tr("Off offset"), tr("The off position's offset from the source (deg, a "
-                                            "true angle; not 0)"));
+    offOffset_ = named(doubleSpin(-10.0, 10.0, 1.0, 3, 0.1, tr("°")), "offOffset", tr("Off offset"),
+                       tr("The off position's offset from the source (deg, a "
+                          "true angle; not 0)"));
     offFrame_ = named(frameCombo(), "offFrame", tr("Off frame"),
                       tr("Offset in RA (RA/Dec) or in azimuth (Az/El)"));
     cycles_ = named(new QSpinBox, "cycles", tr("Cycles"), tr("On + off pairs"));
@@ -222,8 +222,8 @@ QWidget* ObservationsPage::buildForm() {
                       tr("Rows along RA (RA/Dec) or azimuth (Az/El)"));
     mapWidth_ = named(doubleSpin(0.001, 10.0, 0.5, 3, 0.1, tr("°")), "mapWidth", tr("Map width"),
                       tr("Extent along the rows (deg)"));
-    mapHeight_ = named(doubleSpin(0.001, 10.0, 0.5, 3, 0.1, tr("°")), "mapHeight",
-                       tr("Map height"), tr("Extent across the rows (deg)"));
+    mapHeight_ = named(doubleSpin(0.001, 10.0, 0.5, 3, 0.1, tr("°")), "mapHeight", tr("Map height"),
+                       tr("Extent across the rows (deg)"));
     rowSpacing_ = named(doubleSpin(0.0001, 10.0, 0.1, 4, 0.01, tr("°")), "rowSpacing",
                         tr("Row spacing"), tr("Between rows (deg)"));
     scanSpeed_ = named(doubleSpin(0.0001, 1.0, 0.01, 4, 0.001, tr("°/s")), "scanSpeed",
@@ -245,8 +245,8 @@ QWidget* ObservationsPage::buildForm() {
     add_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
     connect(preview_, &QPushButton::clicked, this, &ObservationsPage::previewSelected);
     connect(add_, &QPushButton::clicked, this, &ObservationsPage::addToQueue);
-    previewStatus_ = named(new QLabel, "previewStatus", tr("Preview status"),
-                           tr("The preview's outcome"));
+    previewStatus_ =
+        named(new QLabel, "previewStatus", tr("Preview status"), tr("The preview's outcome"));
     previewStatus_->setWordWrap(true);
     addStatus_ = named(new QLabel, "addStatus", tr("Add status"),
                        tr("The add's outcome, with the core's reason when it was refused"));
@@ -283,7 +283,8 @@ void ObservationsPage::addSourceRow(const SourceRow& row) {
     item->setText(0, QString::fromStdString(c.name));
     item->setText(1, QString::number(c.raDeg, 'f', 4));
     item->setText(2, QString::number(c.decDeg, 'f', 4));
-    item->setText(3, row.byCoordinates ? tr("by coordinates") : QString::fromStdString(row.entry.kind));
+    item->setText(
+        3, row.byCoordinates ? tr("by coordinates") : QString::fromStdString(row.entry.kind));
     item->setText(4, QString::fromStdString(row.entry.notes));
     item->setToolTip(0, QString::fromStdString(row.entry.reference));
     item->setData(0, Qt::UserRole, static_cast<int>(list_->topLevelItemCount() - 1));
@@ -363,8 +364,8 @@ void ObservationsPage::onSourceSelected() {
         visibilitySummary_->clear();
         return;
     }
-    plot_->clearCurve(tr("Computing the visibility of %1 …")
-                          .arg(QString::fromStdString(source->name)));
+    plot_->clearCurve(
+        tr("Computing the visibility of %1 …").arg(QString::fromStdString(source->name)));
     visibilitySummary_->setText(tr("Computing …"));
     emit requestVisibility(visibilityRequest_, *source, nowUnixS());
 }
@@ -386,9 +387,8 @@ void ObservationsPage::onVisibility(quint64 request, const VisibilityCurve& curv
     } else {
         QStringList spans;
         for (const sky::VisibilityWindow& w : curve.windows)
-            spans << tr("%1 – %2")
-                         .arg(QString::fromStdString(sky::formatClockUtc(w.startUnixS)),
-                              QString::fromStdString(sky::formatClockUtc(w.endUnixS)));
+            spans << tr("%1 – %2").arg(QString::fromStdString(sky::formatClockUtc(w.startUnixS)),
+                                       QString::fromStdString(sky::formatClockUtc(w.endUnixS)));
         visibilitySummary_->setText(tr("%1 observable %2 (zenith-angle limit %3°)")
                                         .arg(name, spans.join(QStringLiteral(", ")))
                                         .arg(curve.maxZenithDeg));
@@ -449,8 +449,9 @@ void ObservationsPage::addToQueue() {
         setStatus(addStatus_, error, true);
         return;
     }
-    const QString what = tr("add %1 %2").arg(QString::fromStdString(o->source.name),
-                                             QString::fromLatin1(obs::toString(o->mode)));
+    const QString what = tr("add %1 %2")
+                             .arg(QString::fromStdString(o->source.name),
+                                  QString::fromLatin1(obs::toString(o->mode)));
     setStatus(addStatus_, tr("Checking %1 …").arg(what), false);
     pendingAdds_.insert(client_.send(Command::add(*o), what));
 }
@@ -483,8 +484,8 @@ void ObservationsPage::previewSelected() {
 void ObservationsPage::onPreview(quint64 request, const PathPreview& preview) {
     if (request != previewRequest_) return;
     if (!preview.error.empty()) {
-        setStatus(previewStatus_,
-                  tr("No path: %1").arg(QString::fromStdString(preview.error)), true);
+        setStatus(previewStatus_, tr("No path: %1").arg(QString::fromStdString(preview.error)),
+                  true);
         return;
     }
     setStatus(previewStatus_,

@@ -76,8 +76,7 @@ class ObservationsPage : public QWidget {
     // To the worker (queued).
     void requestVisibility(quint64 request, const m3::sky::SourceCoordinates& source,
                            double nowUnixS);
-    void requestPreview(quint64 request, const m3::obs::Observation& observation,
-                        double nowUnixS);
+    void requestPreview(quint64 request, const m3::obs::Observation& observation, double nowUnixS);
 
   private:
     struct SourceRow {

@@ -22,8 +22,7 @@ class ObservationsWorker : public QObject {
   public slots:
     void computeVisibility(quint64 request, const m3::sky::SourceCoordinates& source,
                            double nowUnixS);
-    void computePreview(quint64 request, const m3::obs::Observation& observation,
-                        double nowUnixS);
+    void computePreview(quint64 request, const m3::obs::Observation& observation, double nowUnixS);
 
   signals:
     void visibilityReady(quint64 request, const m3::ui::VisibilityCurve& curve);

@@ -14,15 +14,24 @@ using service::QueueAction;
 
 QString stateLabel(obs::State state) {
     switch (state) {
-        case obs::State::Queued: return QueueView::tr("Queued");
-        case obs::State::Waiting: return QueueView::tr("Waiting");
-        case obs::State::Slewing: return QueueView::tr("Slewing");
-        case obs::State::Preadjusting: return QueueView::tr("Preadjusting");
-        case obs::State::Observing: return QueueView::tr("Observing");
-        case obs::State::Completed: return QueueView::tr("Completed");
-        case obs::State::Aborted: return QueueView::tr("Aborted");
-        case obs::State::Failed: return QueueView::tr("Failed");
-        case obs::State::Skipped: return QueueView::tr("Skipped");
+        case obs::State::Queued:
+            return QueueView::tr("Queued");
+        case obs::State::Waiting:
+            return QueueView::tr("Waiting");
+        case obs::State::Slewing:
+            return QueueView::tr("Slewing");
+        case obs::State::Preadjusting:
+            return QueueView::tr("Preadjusting");
+        case obs::State::Observing:
+            return QueueView::tr("Observing");
+        case obs::State::Completed:
+            return QueueView::tr("Completed");
+        case obs::State::Aborted:
+            return QueueView::tr("Aborted");
+        case obs::State::Failed:
+            return QueueView::tr("Failed");
+        case obs::State::Skipped:
+            return QueueView::tr("Skipped");
     }
     return {};
 }
@@ -32,15 +41,23 @@ namespace {
 QColor stateColour(obs::State state, bool held) {
     if (held) return {255, 170, 60};
     switch (state) {
-        case obs::State::Queued: return {230, 230, 230};
-        case obs::State::Waiting: return {190, 215, 255};
+        case obs::State::Queued:
+            return {230, 230, 230};
+        case obs::State::Waiting:
+            return {190, 215, 255};
         case obs::State::Slewing:
-        case obs::State::Preadjusting: return {255, 235, 140};
-        case obs::State::Observing: return {140, 220, 140};
-        case obs::State::Completed: return {200, 240, 200};
-        case obs::State::Aborted: return {255, 200, 150};
-        case obs::State::Failed: return {255, 150, 150};
-        case obs::State::Skipped: return {210, 210, 210};
+        case obs::State::Preadjusting:
+            return {255, 235, 140};
+        case obs::State::Observing:
+            return {140, 220, 140};
+        case obs::State::Completed:
+            return {200, 240, 200};
+        case obs::State::Aborted:
+            return {255, 200, 150};
+        case obs::State::Failed:
+            return {255, 150, 150};
+        case obs::State::Skipped:
+            return {210, 210, 210};
     }
     return {};
 }
@@ -61,8 +78,8 @@ void QueueTable::dropCurrentRowAt(const QPoint& viewportPos) {
     if (from >= 0 && from != to) emit rowDropped(from, to);
 }
 
-QPushButton* QueueView::makeButton(const char* objectName, const QString& text,
-                                   const QString& tip, const QKeySequence& key) {
+QPushButton* QueueView::makeButton(const char* objectName, const QString& text, const QString& tip,
+                                   const QKeySequence& key) {
     auto* b = new QPushButton(text, this);
     b->setObjectName(QString::fromLatin1(objectName));
     b->setAccessibleName(text);
@@ -82,8 +99,9 @@ QueueView::QueueView(MachineClient& client, QWidget* parent) : QWidget(parent), 
     table_ = new QueueTable(0, ColumnCount, this);
     table_->setObjectName(QStringLiteral("queueTable"));
     table_->setAccessibleName(tr("Queue entries"));
-    table_->setToolTip(tr("The observation queue: drag a queued entry onto another to move it "
-                          "there (or Alt+Up / Alt+Down)"));
+    table_->setToolTip(
+        tr("The observation queue: drag a queued entry onto another to move it "
+           "there (or Alt+Up / Alt+Down)"));
     table_->setHorizontalHeaderLabels({tr("#"), tr("ID"), tr("Source"), tr("Mode"),
                                        tr("Planned start (UTC)"), tr("State"), tr("Reason")});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -100,8 +118,9 @@ QueueView::QueueView(MachineClient& client, QWidget* parent) : QWidget(parent), 
     connect(table_, &QueueTable::rowDropped, this, &QueueView::onDropped);
     connect(table_, &QTableWidget::itemSelectionChanged, this, &QueueView::updateButtons);
 
-    run_ = makeButton("queueRun", tr("Run queue"), tr("Take the queued observations one after "
-                                                      "another"),
+    run_ = makeButton("queueRun", tr("Run queue"),
+                      tr("Take the queued observations one after "
+                         "another"),
                       QKeySequence(Qt::CTRL | Qt::Key_R));
     stop_ = makeButton("queueStop", tr("Stop queue"),
                        tr("Take no further observation (the running one goes on)"),
@@ -116,8 +135,7 @@ QueueView::QueueView(MachineClient& client, QWidget* parent) : QWidget(parent), 
                         QKeySequence(Qt::Key_F9));
     up_ = makeButton("queueMoveUp", tr("Up"), tr("Move the selected queued observation up"),
                      QKeySequence(Qt::ALT | Qt::Key_Up));
-    down_ = makeButton("queueMoveDown", tr("Down"),
-                       tr("Move the selected queued observation down"),
+    down_ = makeButton("queueMoveDown", tr("Down"), tr("Move the selected queued observation down"),
                        QKeySequence(Qt::ALT | Qt::Key_Down));
     remove_ = makeButton("queueRemove", tr("Remove"),
                          tr("Remove the selected observation from the queue"),
@@ -134,8 +152,9 @@ QueueView::QueueView(MachineClient& client, QWidget* parent) : QWidget(parent), 
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("queueStatus"));
     status_->setAccessibleName(tr("Queue command status"));
-    status_->setToolTip(tr("The last queue command's outcome, with the core's reason when it "
-                           "was refused"));
+    status_->setToolTip(
+        tr("The last queue command's outcome, with the core's reason when it "
+           "was refused"));
     status_->setWordWrap(true);
     runner_ = new QLabel(this);
     runner_->setObjectName(QStringLiteral("runnerStatus"));
@@ -327,10 +346,18 @@ void QueueView::onReplied(quint64 id, const QString& what, const service::Comman
     }
 }
 
-void QueueView::runQueue() { send(Command::queueAction(QueueAction::Run), tr("Run queue")); }
-void QueueView::stopQueue() { send(Command::queueAction(QueueAction::Stop), tr("Stop queue")); }
-void QueueView::holdActive() { send(Command::queueAction(QueueAction::Hold), tr("Hold")); }
-void QueueView::resumeActive() { send(Command::queueAction(QueueAction::Resume), tr("Resume")); }
+void QueueView::runQueue() {
+    send(Command::queueAction(QueueAction::Run), tr("Run queue"));
+}
+void QueueView::stopQueue() {
+    send(Command::queueAction(QueueAction::Stop), tr("Stop queue"));
+}
+void QueueView::holdActive() {
+    send(Command::queueAction(QueueAction::Hold), tr("Hold"));
+}
+void QueueView::resumeActive() {
+    send(Command::queueAction(QueueAction::Resume), tr("Resume"));
+}
 
 void QueueView::abortActive() {
     if (!abortArmed_) {
@@ -338,9 +365,9 @@ void QueueView::abortActive() {
         abort_->setText(tr("Confirm abort"));
         abort_->setAccessibleName(tr("Confirm abort"));
         abort_->setStyleSheet(QStringLiteral("background: #d03030; color: white;"));
-        showStatus(tr("Press Abort again within 5 s to abort observation %1")
-                       .arg(snapshot_.activeId),
-                   false);
+        showStatus(
+            tr("Press Abort again within 5 s to abort observation %1").arg(snapshot_.activeId),
+            false);
         abortTimer_.start();
         return;
     }

@@ -12,9 +12,10 @@ namespace m3::ui {
 VisibilityPlot::VisibilityPlot(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("visibilityPlot"));
     setAccessibleName(tr("Visibility plot"));
-    setToolTip(tr("Elevation of the selected source against UTC; the dashed line is the "
-                  "zenith-angle limit, shaded spans are too close to the Sun, green bars the "
-                  "windows it may be observed in, the vertical line now"));
+    setToolTip(
+        tr("Elevation of the selected source against UTC; the dashed line is the "
+           "zenith-angle limit, shaded spans are too close to the Sun, green bars the "
+           "windows it may be observed in, the vertical line now"));
     setMinimumSize(minimumSizeHint());
     message_ = tr("Select a source to see its visibility");
 }
@@ -23,11 +24,10 @@ void VisibilityPlot::setCurve(const VisibilityCurve& curve) {
     curve_ = curve;
     nowUnixS_ = curve.nowUnixS;
     message_ = curve.error.empty() ? QString() : QString::fromStdString(curve.error);
-    setAccessibleDescription(
-        tr("%1: %2 windows, zenith-angle limit %3 deg")
-            .arg(QString::fromStdString(curve.source.name))
-            .arg(curve.windows.size())
-            .arg(curve.maxZenithDeg));
+    setAccessibleDescription(tr("%1: %2 windows, zenith-angle limit %3 deg")
+                                 .arg(QString::fromStdString(curve.source.name))
+                                 .arg(curve.windows.size())
+                                 .arg(curve.maxZenithDeg));
     update();
 }
 
@@ -54,11 +54,11 @@ void VisibilityPlot::paintEvent(QPaintEvent*) {
         return;
     }
     const double t0 = curve_.fromUnixS, t1 = curve_.toUnixS;
-    const double elLo = std::max(-90.0, std::floor(std::min(0.0, *std::min_element(
-                                                                     curve_.elevationDeg.begin(),
-                                                                     curve_.elevationDeg.end())) /
-                                                   30.0) *
-                                            30.0);
+    const double elLo =
+        std::max(-90.0, std::floor(std::min(0.0, *std::min_element(curve_.elevationDeg.begin(),
+                                                                   curve_.elevationDeg.end())) /
+                                   30.0) *
+                            30.0);
     const double elHi = 90.0;
     const auto x = [&](double t) { return area.left() + (t - t0) / (t1 - t0) * area.width(); };
     const auto y = [&](double el) {
