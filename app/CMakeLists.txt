@@ -36,7 +36,7 @@ if(M3_BUILD_UI)
   find_package(Qt6 REQUIRED COMPONENTS Widgets)
   add_library(m3_console STATIC console/Console.cpp)
   target_include_directories(m3_console PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(m3_console PUBLIC m3_machine_service m3_ui_console m3_ui_jog m3_ui_replay m3_ui_status m3_ui_plots PRIVATE m3_warnings)
+  target_link_libraries(m3_console PUBLIC m3_machine_service m3_ui_console m3_ui_jog m3_ui_replay m3_ui_status m3_ui_plots m3_ui_observations PRIVATE m3_warnings)
   target_compile_definitions(m3_console PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The console's texts in English and Simplified Chinese (Qt Linguist files, compiled to .qm
   # and embedded under :/i18n; `./setup.sh translations` refreshes them from the sources).

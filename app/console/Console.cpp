@@ -7,6 +7,9 @@
 #include "core/config/ConfigLoader.hpp"
 #include "ui/console/SettingsPage.hpp"
 #include "ui/jog/JogPage.hpp"
+#include "core/sky/Catalogue.hpp"
+#include "ui/console/OperatePage.hpp"
+#include "ui/observations/ObservationsPage.hpp"
 #include "ui/plots/PlotsPage.hpp"
 #include "ui/replay/ReplayPage.hpp"
 #include "ui/replay/ReplayPlotFrames.hpp"
@@ -50,6 +53,13 @@ Console::Console(const ConsoleOptions& options) {
             .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
             .arg(options.seed)
             .arg(QString::fromStdString(options.dataDir));
+    catalogue_.load(sky::defaultCataloguePath());
+    auto* observations = new ui::ObservationsPage(*client_, catalogue_);
+    QObject::connect(observations, &ui::ObservationsPage::previewPath, &window_->operatePage(),
+                     [this](const std::vector<Vec3>& points) {
+                         window_->operatePage().setPathAhead(points);
+                     });
+    window_->addPage(QStringLiteral("observations"), observations, QObject::tr("Observations"));
     events_ = std::make_unique<ui::EventRecorder>(
         *client_,
         QString::fromStdString((std::filesystem::path(options.dataDir) / "events.sqlite").string()));

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/service/MachineService.hpp"
+#include "core/sky/Catalogue.hpp"
 #include "ui/console/MachineClient.hpp"
 #include "ui/console/MainWindow.hpp"
 
@@ -38,6 +39,7 @@ class Console {
 
   private:
     Config config_;
+    sky::Catalogue catalogue_;
     std::unique_ptr<MachineService> service_;
     std::unique_ptr<ui::MachineClient> client_;
     std::unique_ptr<ui::EventRecorder> events_;

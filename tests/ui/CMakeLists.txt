@@ -115,6 +115,7 @@ target_compile_definitions(status_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOU
                                                   M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 add_test(NAME status_page_offscreen COMMAND status_page_test)
 set_tests_properties(status_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
 
 # The observations page. Its computations (visibility, path preview, coordinates) need no
 # display; the click-through runs the real machine service on the simulators in real time
