@@ -4,6 +4,16 @@
 <context>
     <name>QObject</name>
     <message>
+        <location filename="../observations/ObservationsPage.cpp" line="+51"/>
+        <source>RA/Dec</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Az/El</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location filename="../../app/console/Console.cpp" line="+50"/>
         <source>Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.
 Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.</source>
@@ -34,21 +44,11 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <source>Settings</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <location filename="../observations/ObservationsPage.cpp" line="+51"/>
-        <source>RA/Dec</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Az/El</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
-    <name>m3::ui</name>
+    <name>ReplayFigureText</name>
     <message>
-        <location filename="../replay/ReplayFigureText.cpp" line="+15"/>
+        <location filename="../replay/ReplayFigureText.cpp" line="+11"/>
         <source>rms</source>
         <translation type="unfinished"></translation>
     </message>
