@@ -20,6 +20,7 @@ packages=(
   qt6-base-dev qt6-3d-dev qt6-charts-dev libqt6opengl6-dev libgl1-mesa-dri
   xvfb xauth fonts-dejavu-core
   qt6-l10n-tools qt6-tools-dev qt6-tools-dev-tools fonts-wqy-microhei
+  libqcustomplot-dev libqcustomplot2.1-qt6
 )
 
 install_missing() {
