@@ -35,9 +35,9 @@ struct SceneInput {
 struct TruthInput {
     CableRobotModel model;
     Vec6 cabinPose = Vec6::Zero();
-    std::array<double, kCableCount> cableLengthsM{    /// Each cable's own weight and stiffness (a plant's cables differ); model.cable otherwise.
+    std::array<double, kCableCount> cableLengthsM{};
+    /// Each cable's own weight and stiffness (a plant's cables differ); model.cable otherwise.
     std::optional<std::array<CatenaryCable, kCableCount>> cables;
-};
 };
 
 /// One cable's catenary in the global frame: `samples` points from the anchor (s = 0) to the
