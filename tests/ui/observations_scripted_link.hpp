@@ -40,6 +40,10 @@ class ScriptedLink final : public service::MachineLink {
         return 0;
     }
     bool simulated() const override { return true; }
+    std::vector<Vec3> plannedFeedPath(std::uint64_t& version) const override {
+        version = 0;
+        return {};
+    }
     std::vector<obs::QueueEntry> queueEntries() override {
         std::lock_guard lock(mutex_);
         return entries_;

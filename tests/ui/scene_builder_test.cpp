@@ -168,7 +168,8 @@ TEST_F(SceneBuilderTest, SceneryPathsAndTruthAreCarried) {
     input.pathAheadM = {Vec3(0, 0, 14), Vec3(1, 0, 14)};
     input.pathTravelledM = {Vec3(-1, 0, 14)};
     input.desiredFeedPositionM = Vec3(0, 0, 14);
-    TruthInput truth{CableRobotModel::fromConfig(config), zenith.cabinPose, zenith.lengthsM};
+    TruthInput truth{CableRobotModel::fromConfig(config), zenith.cabinPose, zenith.lengthsM,
+                     std::nullopt};
     truth.cableLengthsM[2] += 0.02;
     const SceneState state = builder.build(input, &truth);
     for (int i = 0; i < kCableCount; ++i) {
@@ -183,6 +184,26 @@ TEST_F(SceneBuilderTest, SceneryPathsAndTruthAreCarried) {
     EXPECT_TRUE((*state.truthCables)[2].valid);
     EXPECT_LT((*state.truthCables)[2].points[kCableSamples / 2].z(),
               state.cables[2].points[kCableSamples / 2].z() - 1e-3);
+}
+
+TEST_F(SceneBuilderTest, ThePlantsOwnCablesShapeItsTruth) {
+    // A plant's cable heavier than the model's sags more for the same length and ends.
+    const SceneBuilder builder(config);
+    SceneInput input;
+    input.cabinPose = zenith.cabinPose;
+    input.cableLengthsM = zenith.lengthsM;
+    const CableRobotModel model = CableRobotModel::fromConfig(config);
+    std::array<CatenaryCable, kCableCount> cables;
+    cables.fill(model.cable);
+    cables[4].weightNPerM *= 1.5;
+    const TruthInput same{model, zenith.cabinPose, zenith.lengthsM, std::nullopt};
+    const TruthInput own{model, zenith.cabinPose, zenith.lengthsM, cables};
+    const SceneState a = builder.build(input, &same);
+    const SceneState b = builder.build(input, &own);
+    const int mid = kCableSamples / 2;
+    EXPECT_NEAR((*a.truthCables)[4].points[mid].z(), a.cables[4].points[mid].z(), 1e-9);
+    EXPECT_LT((*b.truthCables)[4].points[mid].z(), (*a.truthCables)[4].points[mid].z() - 1e-3);
+    EXPECT_NEAR((*b.truthCables)[1].points[mid].z(), (*a.truthCables)[1].points[mid].z(), 1e-9);
 }
 
 TEST_F(SceneBuilderTest, AnUnreachableCableIsDrawnAsAnInvalidChord) {

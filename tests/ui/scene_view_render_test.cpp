@@ -177,7 +177,8 @@ TEST_F(SceneViewRender, ThePlantsTruthIsDrawnApartAsDashes) {
     input.cabinPose = start.cabinPose;
     input.cableLengthsM = start.lengthsM;
     // The plant's cabin 0.4 m off the controller's belief, on the plant's own lengths.
-    TruthInput truth{CableRobotModel::fromConfig(config), start.cabinPose, start.lengthsM};
+    TruthInput truth{CableRobotModel::fromConfig(config), start.cabinPose, start.lengthsM,
+                     std::nullopt};
     truth.cabinPose[0] += 0.4;
     const SceneState state = SceneBuilder(config).build(input, &truth);
     ASSERT_TRUE(state.truthCables.has_value());
