@@ -4,6 +4,7 @@
 #include <QCloseEvent>
 #include <QHBoxLayout>
 #include <QPainter>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -61,8 +62,19 @@ MainWindow::MainWindow(MachineClient& client, QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::addPage(const QString& key, QWidget* page, const QString& title) {
+    // Pages other than Operate scroll: a page's own minimum size never pushes the window past
+    // a 1280x800 screen (the Operate page's 3D view and plots shrink instead).
+    QWidget* tab = page;
+    if (key != QLatin1String("operate")) {
+        auto* scroll = new QScrollArea(pages_);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        scroll->setWidget(page);
+        scroll->setObjectName(QStringLiteral("scroll_") + key);
+        tab = scroll;
+    }
     page->setObjectName(QStringLiteral("page_") + key);
-    const int index = pages_->addTab(page, title);
+    const int index = pages_->addTab(tab, title);
     pages_->setTabToolTip(index, tr("%1 (Alt+%2)").arg(title).arg(index + 1));
     if (index < 9) {
         auto* action = new QAction(this);
@@ -72,9 +84,15 @@ void MainWindow::addPage(const QString& key, QWidget* page, const QString& title
     }
 }
 
+QWidget* MainWindow::pageAt(int index) const {
+    QWidget* w = pages_->widget(index);
+    if (auto* scroll = qobject_cast<QScrollArea*>(w)) return scroll->widget();
+    return w;
+}
+
 bool MainWindow::showPage(const QString& key) {
     for (int i = 0; i < pages_->count(); ++i)
-        if (pages_->widget(i)->objectName() == QStringLiteral("page_") + key) {
+        if (pageAt(i)->objectName() == QStringLiteral("page_") + key) {
             pages_->setCurrentIndex(i);
             return true;
         }
@@ -83,7 +101,7 @@ bool MainWindow::showPage(const QString& key) {
 
 QStringList MainWindow::pageKeys() const {
     QStringList keys;
-    for (int i = 0; i < pages_->count(); ++i) keys << pages_->widget(i)->objectName().mid(5);
+    for (int i = 0; i < pages_->count(); ++i) keys << pageAt(i)->objectName().mid(5);
     return keys;
 }
 
@@ -115,8 +133,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("window/page"),
-                      pages_->currentWidget() ? pages_->currentWidget()->objectName().mid(5)
-                                              : QString());
+                      pages_->currentIndex() >= 0 ? pageAt(pages_->currentIndex())->objectName().mid(5)
+                                                  : QString());
     QMainWindow::closeEvent(event);
 }
 

@@ -43,6 +43,8 @@ class MainWindow : public QMainWindow {
     void onSnapshot(const service::ServiceSnapshot& snapshot);
     void onReply(const QString& what, const service::CommandReply& reply);
     void restoreLayout();
+    /// The page in tab `index` (inside its scroll area).
+    QWidget* pageAt(int index) const;
 
     MachineClient& client_;
     StateStrip* strip_ = nullptr;

@@ -530,9 +530,14 @@ void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
     for (int i = 0; i < kCableCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const service::WinchStatus& w = s.winches[k];
-        QTableWidgetItem* t = setCell(cables_, i, 0, QString::number(s.cableTensionN[k], 'f', 1));
-        const bool outside = s.cableTensionN[k] < config.cable.minTensionN ||
-                             s.cableTensionN[k] > config.cable.maxTensionN;
+        // Without a plan the controller knows no tension (the supervisor checks the window's
+        // middle then): say so rather than show that number as if it were one.
+        QTableWidgetItem* t = setCell(cables_, i, 0,
+                                      s.tensionFromPlan
+                                          ? QString::number(s.cableTensionN[k], 'f', 1)
+                                          : tr("— (no plan)"));
+        const bool outside = s.tensionFromPlan && (s.cableTensionN[k] < config.cable.minTensionN ||
+                                                   s.cableTensionN[k] > config.cable.maxTensionN);
         t->setForeground(outside ? QBrush(Qt::red) : QBrush());
         setCell(cables_, i, 1, w.enabled ? tr("on") : tr("off"));
         QTableWidgetItem* f =
