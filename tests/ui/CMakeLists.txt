@@ -151,3 +151,13 @@ target_compile_definitions(observations_page_test PRIVATE M3_SOURCE_DIR="${PROJE
 add_test(NAME observations_page_offscreen COMMAND observations_page_test)
 set_tests_properties(observations_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The whole console clicked through an observation on the simulators (offscreen, real time:
+# about three minutes): bring-up, select, add, run, observing, hold, resume, STOP from tracking
+# and from holding.
+add_executable(console_observation_test console_observation_test.cpp)
+target_link_libraries(console_observation_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(console_observation_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME console_observation_offscreen COMMAND console_observation_test)
+set_tests_properties(console_observation_offscreen PROPERTIES LABELS ui TIMEOUT 600
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
