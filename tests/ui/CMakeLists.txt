@@ -151,3 +151,12 @@ target_compile_definitions(observations_page_test PRIVATE M3_SOURCE_DIR="${PROJE
 add_test(NAME observations_page_offscreen COMMAND observations_page_test)
 set_tests_properties(observations_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# The commissioning jogs through the console's window (offscreen) on the simulated machine:
+# commissioning mode, continuous jogs held and released, keys, increments, a soft limit, and
+# the mode changes that end a jog. Real time: each test brings the machine up to Homed.
+add_executable(console_jog_test console_jog_test.cpp)
+target_link_libraries(console_jog_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_compile_definitions(console_jog_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(console_jog_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
