@@ -16,6 +16,8 @@
 #include <QLabel>
 #include <QRadioButton>
 #include <QSlider>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -86,19 +88,28 @@ void bringUpHomed(app::Console& console) {
     ASSERT_TRUE(waitUntil([&] { return latest(console).legs[kLeg].known; }, 5.0));
 }
 
-/// Waits until no jog moves (or ramps down) and the leg has settled: two readings 0.2 s apart
-/// within two counts.
+/// Waits until no jog moves (or ramps down) and every leg has settled: two readings 0.2 s apart
+/// within two counts. (Homed is reached while the legs still travel to the home pose.)
 bool waitJogAtRest(app::Console& console, double timeoutS = 5.0) {
     if (!waitUntil([&] { return !latest(console).jog.active; }, timeoutS)) return false;
     QElapsedTimer t;
     t.start();
-    double before = legLength(console, kLeg);
-    while (t.elapsed() < timeoutS * 1000.0) {
+    auto lengths = [&] {
+        const service::ServiceSnapshot s = latest(console);
+        std::array<double, 6> l{};
+        for (int i = 0; i < 6; ++i) l[i] = s.legs[i].lengthM;
+        return l;
+    };
+    std::array<double, 6> before = lengths();
+    while (static_cast<double>(t.elapsed()) < timeoutS * 1000.0) {
         QTest::qWait(200);
-        const double now = legLength(console, kLeg);
-        if (std::abs(now - before) <= 2 * kLegCountM) return true;
+        const std::array<double, 6> now = lengths();
+        double largest = 0.0;
+        for (int i = 0; i < 6; ++i) largest = std::max(largest, std::abs(now[i] - before[i]));
+        if (largest <= 2 * kLegCountM) return true;
         before = now;
     }
+    std::printf("waitJogAtRest: still moving after %.1f s\n", timeoutS);
     return false;
 }
 
@@ -143,7 +154,7 @@ class ConsoleJog : public ::testing::Test {
         page().selectKind(JogKind::Leg);
         page().setContinuous(true);
         find<QSlider>(page(), "jogSpeed")->setValue(kSpeedSlider);
-        ASSERT_TRUE(waitJogAtRest(console()));
+        ASSERT_TRUE(waitJogAtRest(console(), 30.0));
     }
 
     /// The jog's speed at kSpeedSlider (m/s) and its ramp-down distance v^2 / (2 a).
@@ -267,40 +278,66 @@ TEST_F(ConsoleJog, ContinuousJogMovesWhileHeldAndStopsOnRelease) {
     EXPECT_EQ(latest(console()).jog.finished, latest(console()).jog.started);
 }
 
-// 2b. Focus loss while held stops the jog (another top-level window becomes active).
+void sendKey(QWidget& to, QEvent::Type type, int key, const QString& text, bool autoRepeat) {
+    QKeyEvent e(type, key, Qt::NoModifier, text, autoRepeat);
+    QApplication::sendEvent(&to, &e);
+}
+
+// 2b. Focus loss while held stops the jog: another top-level window becomes active, first with
+// the + button held down by the mouse, then with the + key held (no button down: only the
+// page's own focus-loss handling stops that one).
 TEST_F(ConsoleJog, FocusLossWhileHeldStopsTheJog) {
     ASSERT_NO_FATAL_FAILURE(readyToJog());
-    QTest::mousePress(plus(kLeg), Qt::LeftButton);
-    ASSERT_TRUE(waitUntil([&] { return latest(console()).jog.active; }, 2.0));
-    QTest::qWait(1200);  // at speed (the ramp up takes 0.25 s)
-    ASSERT_TRUE(latest(console()).jog.active);
+    MainWindow& w = console().window();
     QWidget other;
     other.setWindowTitle(QStringLiteral("another application's window"));
     other.resize(200, 100);
     other.show();
-    const double atLoss = legLength(console(), kLeg);
-    other.activateWindow();
-    QApplication::setActiveWindow(&other);
-    ASSERT_TRUE(waitUntil([&] { return !console().window().isActiveWindow(); }, 2.0));
-    ASSERT_TRUE(waitJogAtRest(console()));
-    const double rest = legLength(console(), kLeg);
-    std::printf("[measured] after focus loss %.4f mm (bound %.4f mm)\n", (rest - atLoss) * 1e3,
-                stopBoundM() * 1e3);
-    EXPECT_LE(rest - atLoss, stopBoundM());
-    EXPECT_TRUE(reasonOf(console()).contains(QLatin1String("focus lost")))
-        << reasonOf(console()).toStdString();
-    // The button is still down: nothing moves.
-    QTest::qWait(800);
-    EXPECT_NEAR(legLength(console(), kLeg), rest, 2 * kLegCountM);
-    EXPECT_FALSE(latest(console()).jog.active);
-    QTest::mouseRelease(plus(kLeg), Qt::LeftButton);
-    console().window().activateWindow();
-    QApplication::setActiveWindow(&console().window());
-}
-
-void sendKey(QWidget& to, QEvent::Type type, int key, const QString& text, bool autoRepeat) {
-    QKeyEvent e(type, key, Qt::NoModifier, text, autoRepeat);
-    QApplication::sendEvent(&to, &e);
+    auto activate = [](QWidget& window) {
+        window.activateWindow();
+        QApplication::setActiveWindow(&window);
+        return waitUntil([&] { return window.isActiveWindow(); }, 2.0);
+    };
+    // The platform activates a newly shown window by itself, later: let it, then take it back.
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&other));
+    ASSERT_TRUE(activate(w));
+    QTest::qWait(200);
+    ASSERT_TRUE(w.isActiveWindow());
+    for (const bool byKey : {false, true}) {
+        SCOPED_TRACE(byKey ? "+ key held" : "+ button held");
+        if (byKey) {
+            page().setFocus();
+            sendKey(page(), QEvent::KeyPress, Qt::Key_2, QStringLiteral("2"), false);
+            sendKey(page(), QEvent::KeyPress, Qt::Key_Plus, QStringLiteral("+"), false);
+        } else {
+            QTest::mousePress(plus(kLeg), Qt::LeftButton);
+        }
+        ASSERT_TRUE(waitUntil([&] { return latest(console()).jog.active; }, 2.0))
+            << "commissioning " << page().commissioning() << ", down " << plus(kLeg)->isDown()
+            << ", reason " << label("jogReason")->text().toStdString();
+        QTest::qWait(1200);  // at speed (the ramp up takes 0.25 s)
+        ASSERT_TRUE(latest(console()).jog.active);
+        const double atLoss = legLength(console(), kLeg);
+        ASSERT_TRUE(activate(other));
+        ASSERT_TRUE(waitJogAtRest(console()));
+        const double rest = legLength(console(), kLeg);
+        std::printf("[measured] %s: after focus loss %.4f mm (bound %.4f mm), \"%s\"\n",
+                    byKey ? "key" : "button", (rest - atLoss) * 1e3, stopBoundM() * 1e3,
+                    latest(console()).jog.reason.c_str());
+        EXPECT_GE(rest - atLoss, 0.0);
+        EXPECT_LE(rest - atLoss, stopBoundM());
+        EXPECT_TRUE(reasonOf(console()).contains(QLatin1String("focus lost")))
+            << reasonOf(console()).toStdString();
+        // Still held (button down, no key release): nothing moves.
+        QTest::qWait(800);
+        EXPECT_NEAR(legLength(console(), kLeg), rest, 2 * kLegCountM);
+        EXPECT_FALSE(latest(console()).jog.active);
+        if (byKey)
+            sendKey(page(), QEvent::KeyRelease, Qt::Key_Plus, QStringLiteral("+"), false);
+        else
+            QTest::mouseRelease(plus(kLeg), Qt::LeftButton);
+        ASSERT_TRUE(activate(w));
+    }
 }
 
 // 3. Keys: holding + jogs; the keyboard's auto-repeat (release+press pairs marked autoRepeat,
@@ -407,7 +444,10 @@ TEST_F(ConsoleJog, SwitchingToStepWhileHeldStopsTheJog) {
     QTest::qWait(1000);
     ASSERT_TRUE(latest(console()).jog.active);
     const double atSwitch = legLength(console(), kLeg);
-    QTest::mouseClick(find<QRadioButton>(page(), "jogIncremental"), Qt::LeftButton);
+    // Chosen while the mouse holds + (the radio button's click(), as its keyboard activation
+    // does: a mouse click on it would take the focus from the held button, whose release
+    // would stop the jog by itself).
+    find<QRadioButton>(page(), "jogIncremental")->click();
     ASSERT_TRUE(waitJogAtRest(console()));
     const double rest = legLength(console(), kLeg);
     std::printf("[measured] after the switch to Step %.4f mm (bound %.4f mm)\n",
@@ -442,7 +482,10 @@ TEST_F(ConsoleJog, AJogIntoTheSoftLimitStopsAndTheReasonIsShown) {
     std::printf("[measured] leg %d stopped %+.3f mm from home: \"%s\"\n", kLimitLeg + 1,
                 (s.legs[kLimitLeg].lengthM - start) * 1e3, s.jog.reason.c_str());
     EXPECT_TRUE(why.startsWith(QLatin1String("jog stopped at"))) << why.toStdString();
-    EXPECT_TRUE(why.contains(QLatin1String("limit"))) << why.toStdString();
+    // The limit named with its value (one leg alone tilts the platform out of the task
+    // sphere long before its stroke ends).
+    EXPECT_TRUE(why.contains(QLatin1String("leg 3"))) << why.toStdString();
+    EXPECT_TRUE(why.contains(QLatin1String("soft task sphere of 73.00 mm"))) << why.toStdString();
     EXPECT_EQ(s.state, SupervisorState::Homed);
     EXPECT_TRUE(page().commissioning());
     EXPECT_TRUE(waitUntil([&] { return label("jogReason")->text() == why; }, 1.0))
@@ -459,7 +502,8 @@ TEST_F(ConsoleJog, AJogIntoTheSoftLimitStopsAndTheReasonIsShown) {
         << label("jogReason")->text().toStdString();
     const QString refused = label("jogReason")->text();
     std::printf("[measured] increment beyond: \"%s\"\n", refused.toUtf8().constData());
-    EXPECT_TRUE(refused.contains(QLatin1String("limit"))) << refused.toStdString();
+    EXPECT_TRUE(refused.contains(QLatin1String("soft limit"))) << refused.toStdString();
+    EXPECT_TRUE(refused.contains(QLatin1String("task sphere"))) << refused.toStdString();
     QTest::qWait(500);
     EXPECT_EQ(latest(console()).jog.started, started);
     EXPECT_NEAR(latest(console()).legs[kLimitLeg].lengthM, atLimit, 2 * kLegCountM);
@@ -471,17 +515,17 @@ TEST_F(ConsoleJog, AJogIntoTheSoftLimitStopsAndTheReasonIsShown) {
 // commissioning mode and says why.
 TEST_F(ConsoleJog, StopWhileHeldEndsTheJogAndLeavesCommissioningMode) {
     ASSERT_NO_FATAL_FAILURE(readyToJog());
-    QTest::mousePress(minus(kLeg), Qt::LeftButton);
+    QTest::mousePress(minus(kLimitLeg), Qt::LeftButton);
     ASSERT_TRUE(waitUntil([&] { return latest(console()).jog.active; }, 2.0));
     QTest::qWait(800);
     ASSERT_TRUE(latest(console()).jog.active);
-    const double atStop = legLength(console(), kLeg);
+    const double atStop = legLength(console(), kLimitLeg);
     QTest::mouseClick(find(console().window(), "stopButton"), Qt::LeftButton);
     ASSERT_TRUE(waitUntil([&] { return latest(console()).state == SupervisorState::EStop; }, 2.0));
     ASSERT_TRUE(waitUntil([&] { return !latest(console()).jog.active; }, 2.0));
     ASSERT_TRUE(waitUntil([&] { return !page().commissioning(); }, 2.0));
     QTest::qWait(500);
-    const double rest = legLength(console(), kLeg);
+    const double rest = legLength(console(), kLimitLeg);
     std::printf("[measured] after STOP %.4f mm; core: \"%s\"; page: \"%s\"\n",
                 (atStop - rest) * 1e3, latest(console()).jog.reason.c_str(),
                 label("commissioningState")->text().toUtf8().constData());
@@ -493,7 +537,7 @@ TEST_F(ConsoleJog, StopWhileHeldEndsTheJogAndLeavesCommissioningMode) {
     EXPECT_TRUE(reasonOf(console()).startsWith(QLatin1String("jog cancelled")))
         << reasonOf(console()).toStdString();
     for (int i = 0; i < 6; ++i) EXPECT_FALSE(minus(i)->isEnabled()) << i;
-    QTest::mouseRelease(minus(kLeg), Qt::LeftButton);
+    QTest::mouseRelease(minus(kLimitLeg), Qt::LeftButton);
     EXPECT_FALSE(latest(console()).jog.active);
 }
 

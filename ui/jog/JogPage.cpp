@@ -157,7 +157,11 @@ JogPage::JogPage(MachineClient& client, QWidget* parent) : QWidget(parent), clie
                 keyAxis_ = i;
                 press(i, dir);
             });
-            connect(b, &QPushButton::released, this, [this] { release(tr("released")); });
+            // A held button also releases when the window loses the focus (its focus-out):
+            // the stop's reason says which it was.
+            connect(b, &QPushButton::released, this, [this] {
+                release(isActiveWindow() ? tr("released") : tr("focus lost"));
+            });
         }
     }
     layout->addWidget(axes);
@@ -206,8 +210,17 @@ JogPage::JogPage(MachineClient& client, QWidget* parent) : QWidget(parent), clie
     connect(&client_, &MachineClient::snapshotUpdated, this, &JogPage::onSnapshot);
     connect(&client_, &MachineClient::replied, this,
             [this](quint64, const QString& what, const service::CommandReply& reply) {
-                if (!reply.accepted && what.startsWith(tr("jog")))
-                    reason_->setText(QString::fromUtf8(reply.reason.c_str()));
+                if (reply.accepted || !what.startsWith(tr("jog"))) return;
+                // A refused start or renewal: the core holds no jog of this page's (it
+                // refused it, or ended it at a soft limit, on a state change, at the
+                // deadman). Stop renewing; a refused renewal's "no continuous jog runs" would
+                // only hide the core's own stop reason, shown from the snapshot.
+                if (what != tr("jog stop")) {
+                    renew_.stop();
+                    heldAxis_ = -1;
+                }
+                if (what == tr("jog renew")) return;
+                reason_->setText(QString::fromUtf8(reply.reason.c_str()));
             });
     rebuildAxes();
     setCommissioning(false, QString());
