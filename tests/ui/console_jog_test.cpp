@@ -115,7 +115,6 @@ bool waitJogAtRest(app::Console& console, double timeoutS = 5.0) {
 
 class ConsoleJog : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {}
     static void TearDownTestSuite() { console_.reset(); }
 
     void SetUp() override {
