@@ -506,12 +506,25 @@ TEST_F(ConsoleJog, AJogIntoTheSoftLimitStopsAndTheReasonIsShown) {
     QTest::qWait(500);
     EXPECT_EQ(latest(console()).jog.started, started);
     EXPECT_NEAR(latest(console()).legs[kLimitLeg].lengthM, atLimit, 2 * kLegCountM);
+    // A continuous jog further, held: refused at its start, and the refusal stays shown while
+    // the button is held (the page stops renewing what the core does not hold).
     page().setContinuous(true);
+    label("jogReason")->clear();
+    QTest::mousePress(plus(kLimitLeg), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil(
+        [&] { return label("jogReason")->text().startsWith(QLatin1String("jog refused")); }, 2.0))
+        << label("jogReason")->text().toStdString();
+    QTest::qWait(600);  // six renewal periods
+    EXPECT_TRUE(label("jogReason")->text().contains(QLatin1String("soft limit")))
+        << label("jogReason")->text().toStdString();
+    EXPECT_EQ(latest(console()).jog.started, started);
+    QTest::mouseRelease(plus(kLimitLeg), Qt::LeftButton);
     find<QSlider>(page(), "jogSpeed")->setValue(kSpeedSlider);
 }
 
 // 6. STOP while a continuous jog runs: the machine e-stops, the jog ends, the page leaves
-// commissioning mode and says why.
+// commissioning mode and says why. (Leg 3 shortening: back inside after the soft-limit test
+// when the suite shares its console.)
 TEST_F(ConsoleJog, StopWhileHeldEndsTheJogAndLeavesCommissioningMode) {
     ASSERT_NO_FATAL_FAILURE(readyToJog());
     QTest::mousePress(minus(kLimitLeg), Qt::LeftButton);
