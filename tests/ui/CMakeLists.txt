@@ -151,3 +151,20 @@ target_compile_definitions(observations_page_test PRIVATE M3_SOURCE_DIR="${PROJE
 add_test(NAME observations_page_offscreen COMMAND observations_page_test)
 set_tests_properties(observations_page_offscreen PROPERTIES LABELS ui TIMEOUT 120
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
+
+# A measuring test (figures reported, not timed pass/fail): the whole console under Xvfb with
+# software OpenGL at 1280x800 on the Operate page while the machine observes a 20 s track at
+# 330 Hz: the GUI thread's event-loop latency, the 3D view's frames per second, the control
+# loop's timing; then the same observation on the machine service alone. About three minutes.
+# Prints one JSON line and writes test-artefacts/console-measure.json.
+add_executable(console_measure_test console_measure_test.cpp)
+target_link_libraries(console_measure_test PRIVATE m3_console m3_ui_scene Qt6::Test GTest::gtest
+                                                   nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(console_measure_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
+if(XVFB_RUN)
+  add_test(NAME console_measure_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:console_measure_test>)
+  set_tests_properties(console_measure_xvfb PROPERTIES LABELS "ui;measure" TIMEOUT 600
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;QT_QPA_PLATFORM=xcb")
+endif()
