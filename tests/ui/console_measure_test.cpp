@@ -20,6 +20,7 @@
 
 #include <QEventLoop>
 #include <QMetaEnum>
+#include <QThread>
 #include <QTimer>
 #include <algorithm>
 #include <chrono>
@@ -84,8 +85,11 @@ struct EventCost {
 
 class TimedApplication : public QApplication {
   public:
-    TimedApplication(int& argc, char** argv) : QApplication(argc, argv) {}
+    TimedApplication(int& argc, char** argv)
+        : QApplication(argc, argv), guiThread_(QThread::currentThread()) {}
     bool notify(QObject* receiver, QEvent* event) override {
+        // The GUI thread's deliveries only (workers' event loops call notify on their threads).
+        if (QThread::currentThread() != guiThread_) return QApplication::notify(receiver, event);
         if (!recording_ || depth_ > 0) {
             ++depth_;
             const bool r = QApplication::notify(receiver, event);
@@ -118,7 +122,8 @@ class TimedApplication : public QApplication {
         const char* key = QMetaEnum::fromType<QEvent::Type>().valueToKey(type);
         return key ? key : std::to_string(type);
     }
-    bool recording_ = false;
+    QThread* guiThread_;
+    bool recording_ = false;  ///< GUI thread only, as the rest
     int depth_ = 0;
     std::map<std::string, EventCost> costs_;
 };
@@ -192,7 +197,7 @@ T awaitOnGui(std::future<T>& f, double timeoutS) {
 struct ConsoleFigures {
     ObservationRun run;
     bool rendersScene = false;
-    QSize windowSize, sceneSize;
+    QSize windowSize, windowMinimum, sceneSize;  ///< as laid out at the span's end
     std::vector<double> latencyMs;
     long long frames = 0;
     std::int64_t plotSamples = 0;     ///< series samples handed to the live plots in the span
@@ -204,13 +209,11 @@ void runConsole(ConsoleFigures& out) {
     auto console = test::makeConsole("measure", kUtc);
     MainWindow& w = console->window();
     ASSERT_TRUE(w.showPage(QStringLiteral("operate")));
-    out.windowSize = w.size();
     SceneView& sceneView = w.operatePage().sceneView();
     out.rendersScene = sceneView.rendersScene();
     ASSERT_TRUE(out.rendersScene) << sceneView.unavailableReason().toStdString();
     auto* q3d = dynamic_cast<Qt3DSceneView*>(&sceneView);
     ASSERT_NE(q3d, nullptr);
-    out.sceneSize = q3d->widget()->size();
     app::MachineService& machine = console->service();
     ASSERT_TRUE(test::waitUntil([&] { return console->client().haveSnapshot(); }, 5.0));
 
@@ -303,6 +306,9 @@ void runConsole(ConsoleFigures& out) {
     monitor.stop();
     timedApp()->stopRecording();
     QObject::disconnect(plotCount);
+    out.windowSize = w.size();
+    out.windowMinimum = w.minimumSizeHint();
+    out.sceneSize = q3d->widget()->size();
     out.costs = timedApp()->costs();
     for (const auto& [key, c] : out.costs) out.guiBusyMs += c.totalMs;
     const auto entry = machine.queue().entry(out.run.id);
@@ -442,6 +448,8 @@ TEST(ConsoleMeasure, ObservingAt330HzWithTheConsoleAndWithout) {
     json c = runJson(console.run);
     c["window_px"] = std::to_string(console.windowSize.width()) + "x" +
                      std::to_string(console.windowSize.height());
+    c["window_minimum_size_hint_px"] = std::to_string(console.windowMinimum.width()) + "x" +
+                                       std::to_string(console.windowMinimum.height());
     c["scene_view_px"] = std::to_string(console.sceneSize.width()) + "x" +
                          std::to_string(console.sceneSize.height());
     c["page"] = "operate (3D view + live plots)";
