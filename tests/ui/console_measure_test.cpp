@@ -48,16 +48,18 @@ using Clock = std::chrono::steady_clock;
 using json = nlohmann::ordered_json;
 
 constexpr const char* kUtc = "2026-12-18T01:00:00Z";
-constexpr std::uint64_t kSeed = 3;     // as test::makeConsole
-constexpr double kTrackS = 20.0;       // the observation's duration
-constexpr int kLatencyTimerMs = 5;     // the GUI latency probe's period
+constexpr std::uint64_t kSeed = 3;  // as test::makeConsole
+constexpr double kTrackS = 20.0;    // the observation's duration
+constexpr int kLatencyTimerMs = 5;  // the GUI latency probe's period
 constexpr double kObservationTimeoutS = 180.0;
 
 double secondsSince(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string configPath() { return std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml"; }
+std::string configPath() {
+    return std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml";
+}
 
 double loadAverage1m() {
     double l[3] = {0, 0, 0};
@@ -68,12 +70,14 @@ double loadAverage1m() {
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
-    const std::size_t rank = static_cast<std::size_t>(
-        std::ceil(p / 100.0 * static_cast<double>(v.size())));
+    const std::size_t rank =
+        static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
     return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
 }
 
-double round3(double x) { return std::round(x * 1000.0) / 1000.0; }
+double round3(double x) {
+    return std::round(x * 1000.0) / 1000.0;
+}
 
 // ---- The GUI thread's time by event: a QApplication that times top-level deliveries. ----
 
@@ -128,7 +132,9 @@ class TimedApplication : public QApplication {
     std::map<std::string, EventCost> costs_;
 };
 
-TimedApplication* timedApp() { return static_cast<TimedApplication*>(QCoreApplication::instance()); }
+TimedApplication* timedApp() {
+    return static_cast<TimedApplication*>(QCoreApplication::instance());
+}
 
 // ---- What both runs share. ----
 
@@ -139,8 +145,7 @@ obs::Observation zenithTrack(const service::ServiceSnapshot& s, const Config& co
     obs::Observation o;
     o.source.name = "zenith test source";
     o.source.raDeg = std::fmod(
-        s.localSiderealDeg + (test::utcOf(kUtc) + 60.0 - s.utcUnixS) * (360.0 / 86164.0905),
-        360.0);
+        s.localSiderealDeg + (test::utcOf(kUtc) + 60.0 - s.utcUnixS) * (360.0 / 86164.0905), 360.0);
     o.source.decDeg = config.site.latitudeDeg;
     o.mode = obs::Mode::Track;
     o.durationS = kTrackS;
@@ -187,8 +192,8 @@ struct ObservationRun {
 /// draining the series meanwhile).
 template <typename T>
 T awaitOnGui(std::future<T>& f, double timeoutS) {
-    test::waitUntil([&] { return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready; },
-                    timeoutS);
+    test::waitUntil(
+        [&] { return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }, timeoutS);
     return f.get();
 }
 
@@ -200,8 +205,8 @@ struct ConsoleFigures {
     QSize windowSize, windowMinimum, sceneSize;  ///< as laid out at the span's end
     std::vector<double> latencyMs;
     long long frames = 0;
-    std::int64_t plotSamples = 0;     ///< series samples handed to the live plots in the span
-    double guiBusyMs = 0.0;           ///< top-level event deliveries, summed
+    std::int64_t plotSamples = 0;  ///< series samples handed to the live plots in the span
+    double guiBusyMs = 0.0;        ///< top-level event deliveries, summed
     std::map<std::string, EventCost> costs;
 };
 
@@ -227,8 +232,9 @@ void runConsole(ConsoleFigures& out) {
     service::ServiceSnapshot s;
     ASSERT_TRUE(machine.latest(s));
     const obs::Observation o = zenithTrack(s, console->config());
-    std::future<service::CommandReply> added =
-        std::async(std::launch::async, [&machine, o] { return machine.submit(service::Command::add(o)).get(); });
+    std::future<service::CommandReply> added = std::async(std::launch::async, [&machine, o] {
+        return machine.submit(service::Command::add(o)).get();
+    });
     const service::CommandReply addReply = awaitOnGui(added, 10.0);
     ASSERT_TRUE(addReply.accepted) << addReply.reason;
     out.run.id = addReply.id;
@@ -248,9 +254,9 @@ void runConsole(ConsoleFigures& out) {
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const auto now = Clock::now();
         if (haveProbe && inSpan)
-            out.latencyMs.push_back(std::max(
-                0.0, std::chrono::duration<double, std::milli>(now - lastProbe).count() -
-                         kLatencyTimerMs));
+            out.latencyMs.push_back(
+                std::max(0.0, std::chrono::duration<double, std::milli>(now - lastProbe).count() -
+                                  kLatencyTimerMs));
         lastProbe = now;
         haveProbe = true;
     });
@@ -334,7 +340,8 @@ void runServiceAlone(ObservationRun& out) {
     auto drain = [&] { drained += machine.drainSeries([](const service::SeriesSample&) {}); };
     service::ServiceSnapshot s;
     const auto w0 = Clock::now();
-    while (!machine.latest(s) && secondsSince(w0) < 5.0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (!machine.latest(s) && secondsSince(w0) < 5.0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     // The series drained at 30 Hz throughout, as the console does.
     std::future<std::string> up = std::async(std::launch::async, [&machine] {
         std::string reason;
@@ -350,7 +357,8 @@ void runServiceAlone(ObservationRun& out) {
     const service::CommandReply addReply = added.get();
     ASSERT_TRUE(addReply.accepted) << addReply.reason;
     out.id = addReply.id;
-    ASSERT_TRUE(machine.submit(service::Command::queueAction(service::QueueAction::Run)).get().accepted);
+    ASSERT_TRUE(
+        machine.submit(service::Command::queueAction(service::QueueAction::Run)).get().accepted);
 
     bool inSpan = false, spanDone = false;
     Clock::time_point spanStart;
@@ -408,6 +416,7 @@ json runJson(const ObservationRun& r) {
     j["series_dropped_since_start"] = r.seriesDropped;
     j["load_average_1m_at_span_start"] = r.loadAtStart;
     j["load_average_1m_at_span_end"] = r.loadAtEnd;
+    j["cycles_expected_in_span"] = r.cyclesExpected;
     j["control_loop"] = loopTimingJson(r.timing);
     return j;
 }
@@ -454,8 +463,9 @@ TEST(ConsoleMeasure, ObservingAt330HzWithTheConsoleAndWithout) {
                          std::to_string(console.sceneSize.height());
     c["page"] = "operate (3D view + live plots)";
     json lat;
-    lat["method"] = "5 ms Qt::PreciseTimer on the GUI thread; lateness = interval since its "
-                    "previous timeout - 5 ms";
+    lat["method"] =
+        "5 ms Qt::PreciseTimer on the GUI thread; lateness = interval since its "
+        "previous timeout - 5 ms";
     lat["samples"] = console.latencyMs.size();
     lat["p50_ms"] = round3(percentile(console.latencyMs, 50));
     lat["p99_ms"] = round3(percentile(console.latencyMs, 99));
@@ -470,7 +480,8 @@ TEST(ConsoleMeasure, ObservingAt330HzWithTheConsoleAndWithout) {
     c["gui_thread_busy_in_event_delivery_ms"] = round3(console.guiBusyMs);
     c["gui_thread_busy_fraction"] = round3(console.guiBusyMs / (spanS * 1000.0));
     // The costliest deliveries (receiver class / event type), by total time.
-    std::vector<std::pair<std::string, EventCost>> costs(console.costs.begin(), console.costs.end());
+    std::vector<std::pair<std::string, EventCost>> costs(console.costs.begin(),
+                                                         console.costs.end());
     std::sort(costs.begin(), costs.end(),
               [](const auto& a, const auto& b) { return a.second.totalMs > b.second.totalMs; });
     json top = json::array();
