@@ -183,6 +183,7 @@ struct ObservationRun {
     std::string finalReason;
     double spanS = 0.0;
     service::ServiceLoopTiming timing;  ///< over the tracking span
+    bool schedFifo = false;             ///< the control thread ran under SCHED_FIFO
     std::int64_t seriesDropped = -1;    ///< at the span's end, since start()
     std::int64_t cyclesExpected = 0;
     double loadAtStart = 0.0, loadAtEnd = 0.0;
@@ -289,6 +290,7 @@ void runConsole(ConsoleFigures& out) {
                 } else {
                     out.run.timing = now.timing;  // the newest, from the reset on
                     out.run.seriesDropped = now.seriesDropped;
+                    out.run.schedFifo = now.realTimePriority;
                     out.run.spanS = secondsSince(spanStart);
                     out.frames = q3d->frameCount() - framesAtStart;
                 }
@@ -379,6 +381,7 @@ void runServiceAlone(ObservationRun& out) {
                 } else {
                     out.timing = s.timing;
                     out.seriesDropped = s.seriesDropped;
+                    out.schedFifo = s.realTimePriority;
                     out.spanS = secondsSince(spanStart);
                 }
             } else if (inSpan) {
@@ -416,6 +419,7 @@ json runJson(const ObservationRun& r) {
     j["series_dropped_since_start"] = r.seriesDropped;
     j["load_average_1m_at_span_start"] = r.loadAtStart;
     j["load_average_1m_at_span_end"] = r.loadAtEnd;
+    j["control_thread_sched_fifo"] = r.schedFifo;
     j["cycles_expected_in_span"] = r.cyclesExpected;
     j["control_loop"] = loopTimingJson(r.timing);
     return j;
