@@ -57,6 +57,9 @@ OperatePage::OperatePage(MachineClient& client, QWidget* parent)
     QFont mono = readout_->font();
     mono.setFamily(QStringLiteral("DejaVu Sans Mono"));
     readout_->setFont(mono);
+    // Three lines at most, width from the layout: its changing text must not relayout the page.
+    readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    readout_->setFixedHeight(readout_->fontMetrics().lineSpacing() * 3 + 4);
     leftLayout->addWidget(readout_);
 
     auto* right = new QWidget(splitter);

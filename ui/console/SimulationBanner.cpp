@@ -8,6 +8,8 @@ SimulationBanner::SimulationBanner(QWidget* parent) : QLabel(parent) {
     setStyleSheet(QStringLiteral("QLabel#simulationBanner { background: #e0a000; color: black;"
                                  " font-weight: bold; font-size: 12pt; padding: 3px; }"));
     setAccessibleName(tr("Simulation mode"));
+    // Its text changes every second (the simulated UTC): never let that relayout the window.
+    setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     hide();
 }
 

@@ -24,6 +24,12 @@ SkyClock::SkyClock(QWidget* parent) : QLabel(parent) {
     f.setFamily(QStringLiteral("DejaVu Sans Mono"));
     f.setPointSize(f.pointSize() + 2);
     setFont(f);
+    // A fixed width: the text changes every second, and a label that changes its size hint
+    // makes the whole window lay out and repaint again.
+    setMinimumWidth(fontMetrics().horizontalAdvance(
+                        QStringLiteral("UTC 0000-00-00 00:00:00Z   LST 00:00:00")) +
+                    8);
+    setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
 }
 
 void SkyClock::showTime(const service::ServiceSnapshot& s) {

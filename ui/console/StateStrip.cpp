@@ -94,6 +94,7 @@ StateStrip::StateStrip(MachineClient& client, QWidget* parent) : QWidget(parent)
     reason_ = new QLabel(this);
     reason_->setObjectName(QStringLiteral("stateReason"));
     reason_->setWordWrap(true);
+    reason_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     actions->addWidget(reason_, 1);
 
     connect(reset_, &QPushButton::clicked, this,
