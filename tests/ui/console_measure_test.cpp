@@ -299,6 +299,12 @@ void runConsole(ConsoleFigures& out) {
                 spanDone = true;
                 timedApp()->stopRecording();
                 out.run.loadAtEnd = loadAverage1m();
+                // The console as it looked at the end of the track (after the span, so that
+                // the grab is not in the figures): an artefact for people and the README.
+                console->window().grabWindow([](const QImage& image) {
+                    if (!image.isNull())
+                        image.save(QStringLiteral(M3_ARTEFACT_DIR "/console-observing.png"));
+                });
             }
         }
         if ((!inSpan && tick % 15 == 0) || secondsSince(t0) > kObservationTimeoutS) {
