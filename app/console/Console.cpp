@@ -1,21 +1,21 @@
 #include "app/console/Console.hpp"
 
-#include <chrono>
 #include <QVBoxLayout>
+#include <chrono>
 #include <filesystem>
 
 #include "core/config/ConfigLoader.hpp"
+#include "core/sky/Catalogue.hpp"
+#include "drivers/sim/SimSettingsLoader.hpp"
+#include "ui/console/OperatePage.hpp"
 #include "ui/console/SettingsPage.hpp"
 #include "ui/jog/JogPage.hpp"
-#include "core/sky/Catalogue.hpp"
-#include "ui/console/OperatePage.hpp"
 #include "ui/observations/ObservationsPage.hpp"
 #include "ui/plots/PlotsPage.hpp"
 #include "ui/replay/ReplayPage.hpp"
 #include "ui/replay/ReplayPlotFrames.hpp"
 #include "ui/status/EventRecorder.hpp"
 #include "ui/status/StatusPage.hpp"
-#include "drivers/sim/SimSettingsLoader.hpp"
 
 namespace m3::app {
 
@@ -47,22 +47,22 @@ Console::Console(const ConsoleOptions& options) {
     client_ = std::make_unique<ui::MachineClient>(*service_);
     window_ = std::make_unique<ui::MainWindow>(*client_);
     const QString about =
-        QObject::tr("Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.\n"
-                    "Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; "
-                    "Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.")
+        QObject::tr(
+            "Configuration %1 (%2). Devices: simulated (seed %3). Queue and event log in %4.\n"
+            "Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; "
+            "Ctrl+H hold; Ctrl+U resume; Alt+1… pages; Ctrl+1…3 camera presets.")
             .arg(QString::fromStdString(config_.name), QString::fromStdString(path))
             .arg(options.seed)
             .arg(QString::fromStdString(options.dataDir));
     catalogue_.load(sky::defaultCataloguePath());
     auto* observations = new ui::ObservationsPage(*client_, catalogue_);
-    QObject::connect(observations, &ui::ObservationsPage::previewPath, &window_->operatePage(),
-                     [this](const std::vector<Vec3>& points) {
-                         window_->operatePage().setPathAhead(points);
-                     });
+    QObject::connect(
+        observations, &ui::ObservationsPage::previewPath, &window_->operatePage(),
+        [this](const std::vector<Vec3>& points) { window_->operatePage().setPathAhead(points); });
     window_->addPage(QStringLiteral("observations"), observations, QObject::tr("Observations"));
     events_ = std::make_unique<ui::EventRecorder>(
-        *client_,
-        QString::fromStdString((std::filesystem::path(options.dataDir) / "events.sqlite").string()));
+        *client_, QString::fromStdString(
+                      (std::filesystem::path(options.dataDir) / "events.sqlite").string()));
     window_->addPage(QStringLiteral("status"), new ui::StatusPage(*client_, *events_),
                      QObject::tr("Status"));
     window_->addPage(QStringLiteral("jog"), new ui::JogPage(*client_), QObject::tr("Jog"));

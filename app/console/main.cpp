@@ -63,9 +63,8 @@ int main(int argc, char** argv) {
                                   QStringLiteral("DIR"));
     const QCommandLineOption theme(QStringLiteral("theme"), QStringLiteral("dark or light."),
                                    QStringLiteral("NAME"));
-    const QCommandLineOption language(QStringLiteral("language"),
-                                      QStringLiteral("system, en or zh_CN."),
-                                      QStringLiteral("NAME"));
+    const QCommandLineOption language(
+        QStringLiteral("language"), QStringLiteral("system, en or zh_CN."), QStringLiteral("NAME"));
     const QCommandLineOption shot(QStringLiteral("screenshot"),
                                   QStringLiteral("Save a screenshot of the window and exit."),
                                   QStringLiteral("FILE.png"));
@@ -82,10 +81,10 @@ int main(int argc, char** argv) {
                                      ? parser.value(language)
                                      : settings.value(QStringLiteral("language")).toString();
     installTranslation(app, languageName);
-    const QString themeText = parser.isSet(theme)
-                                  ? parser.value(theme)
-                                  : settings.value(QStringLiteral("theme"), QStringLiteral("dark"))
-                                        .toString();
+    const QString themeText =
+        parser.isSet(theme)
+            ? parser.value(theme)
+            : settings.value(QStringLiteral("theme"), QStringLiteral("dark")).toString();
     m3::ui::applyTheme(app, m3::ui::parseTheme(themeText));
 
     m3::app::ConsoleOptions options;
@@ -126,9 +125,9 @@ int main(int argc, char** argv) {
         return 3;
     }
     m3::ui::MainWindow& window = console->window();
-    const QString pageName =
-        parser.isSet(page) ? parser.value(page)
-                           : settings.value(QStringLiteral("window/page")).toString();
+    const QString pageName = parser.isSet(page)
+                                 ? parser.value(page)
+                                 : settings.value(QStringLiteral("window/page")).toString();
     if (!pageName.isEmpty() && !window.showPage(pageName) && parser.isSet(page)) {
         std::fprintf(stderr, "m3-console: --page: no page %s (pages: %s)\n", qPrintable(pageName),
                      qPrintable(window.pageKeys().join(QStringLiteral(", "))));

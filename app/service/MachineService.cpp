@@ -79,7 +79,6 @@ struct MachineService::Histogram {
     double max = 0.0;
 };
 
-
 MachineService::MachineService(const Config& config, const sim::SimSettings& settings,
                                const MachineServiceOptions& options)
     : config_(config), options_(options), legUnits_(config.stewart) {
@@ -461,7 +460,8 @@ void MachineService::queueLoop() {
             }
             const double took = seconds(SteadyClock::now() - t0);
             if (took > pickPlanMaxS_.load()) pickPlanMaxS_.store(took);
-            if (prepared && prepared->id != 0 && prepared->check.accepted) notePlannedPath(*prepared);
+            if (prepared && prepared->id != 0 && prepared->check.accepted)
+                notePlannedPath(*prepared);
             {
                 std::lock_guard lock(pickMutex_);
                 prepared_ = std::move(prepared);
@@ -533,8 +533,8 @@ void MachineService::sampleSeries() {
     }
     out.orientationErrorArcmin =
         haveFeedTarget
-            ? static_cast<float>(std::acos(std::clamp(feedTrue.linear().col(2).dot(s.desiredFeed.axis),
-                                                      -1.0, 1.0)) *
+            ? static_cast<float>(std::acos(std::clamp(
+                                     feedTrue.linear().col(2).dot(s.desiredFeed.axis), -1.0, 1.0)) *
                                  kRadToDeg * 60.0)
             : kNone;
     out.thetaDeg = kNone;

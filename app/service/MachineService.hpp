@@ -71,13 +71,13 @@
 
 #include "app/service/TripleBuffer.hpp"
 #include "app/session/SimSession.hpp"
-#include "core/service/MachineLink.hpp"
+#include "core/devices/DeviceUnits.hpp"
 #include "core/devices/FixedText.hpp"
 #include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
 #include "core/runtime/SpscQueue.hpp"
+#include "core/service/MachineLink.hpp"
 #include "core/sky/Sky.hpp"
-#include "core/devices/DeviceUnits.hpp"
 #include "drivers/sim/FaultBook.hpp"
 
 namespace m3::app {
@@ -101,18 +101,18 @@ struct MachineServiceOptions {
 };
 
 // The client-facing types live in the core (core/service/MachineLink.hpp).
+using service::AlarmAction;
+using service::AlarmEntry;
 using service::Command;
 using service::CommandReply;
+using service::JogAction;
+using service::kSnapshotAlarms;
 using service::MachineLink;
 using service::QueueAction;
 using service::SeriesSample;
 using service::ServiceLoopTiming;
 using service::ServiceSnapshot;
 using service::ServiceText;
-using service::kSnapshotAlarms;
-using service::JogAction;
-using service::AlarmAction;
-using service::AlarmEntry;
 using service::SimFault;
 using service::SimulationAction;
 using service::SimWind;

@@ -8,9 +8,9 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <future>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +19,10 @@
 #include "core/observations/Observation.hpp"
 #include "core/observations/ObservationQueue.hpp"
 #include "core/observations/ObservationRunner.hpp"
-#include "core/sky/Sky.hpp"
-#include "core/runtime/Supervisor.hpp"
 #include "core/runtime/JogRequest.hpp"
 #include "core/runtime/JogStatus.hpp"
+#include "core/runtime/Supervisor.hpp"
+#include "core/sky/Sky.hpp"
 #include "core/workspace/ReferencePaths.hpp"
 
 namespace m3::service {

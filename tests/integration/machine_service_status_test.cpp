@@ -160,9 +160,10 @@ TEST(MachineServiceStatus, TheStatusFiguresAreTheControllersAndPlausibleAndTheWi
         for (int i = 0; i < 6; ++i) {
             const auto k = static_cast<std::size_t>(i);
             // Without a plan the series has no tension to plot (NaN); with one, the plan's.
-            tensionsSame = tensionsSame && (s.tensionFromPlan
-                                                ? x.tensionsN[k] == static_cast<float>(s.cableTensionN[k])
-                                                : std::isnan(x.tensionsN[k]));
+            tensionsSame =
+                tensionsSame &&
+                (s.tensionFromPlan ? x.tensionsN[k] == static_cast<float>(s.cableTensionN[k])
+                                   : std::isnan(x.tensionsN[k]));
             strokesInside = strokesInside && x.legStrokesM[k] > config.stewart.legMinM &&
                             x.legStrokesM[k] < config.stewart.legMaxM;
         }

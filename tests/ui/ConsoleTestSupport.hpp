@@ -1,12 +1,12 @@
 #pragma once
 // Shared by the console's tests: the console on the simulated machine in a scratch folder (its
 // own settings, queue and event log), waits that keep the event loop running, and clicks.
+#include <unistd.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTest>
-#include <unistd.h>
 #include <filesystem>
 #include <functional>
 #include <memory>

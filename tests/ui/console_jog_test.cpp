@@ -47,7 +47,9 @@ service::ServiceSnapshot latest(app::Console& console) {
     return s;
 }
 
-double legLength(app::Console& console, int leg) { return latest(console).legs[leg].lengthM; }
+double legLength(app::Console& console, int leg) {
+    return latest(console).legs[leg].lengthM;
+}
 
 bool stageIs(app::Console& console, const char* text) {
     return console.window().stateStrip().currentStageText() == QLatin1String(text);
@@ -200,8 +202,8 @@ TEST_F(ConsoleJog, CommissioningModeNeedsAHeldPressAndAHomedMachine) {
     EXPECT_FALSE(page().commissioning());
     EXPECT_TRUE(label("jogReason")->text().contains(QLatin1String("needs the machine homed")))
         << label("jogReason")->text().toStdString();
-    EXPECT_TRUE(label("jogReason")->text().contains(
-        QLatin1String(toString(latest(console()).state))))
+    EXPECT_TRUE(
+        label("jogReason")->text().contains(QLatin1String(toString(latest(console()).state))))
         << label("jogReason")->text().toStdString();
     // A jog press while locked moves nothing and asks the core for nothing.
     const std::uint64_t startedBefore = latest(console()).jog.started;
@@ -262,10 +264,11 @@ TEST_F(ConsoleJog, ContinuousJogMovesWhileHeldAndStopsOnRelease) {
     QTest::mouseRelease(plus(kLeg), Qt::LeftButton);
     ASSERT_TRUE(waitJogAtRest(console()));
     const double rest = legLength(console(), kLeg);
-    std::printf("[measured] held %.3f mm in 2 s; after release %.4f mm (bound %.4f mm: ramp "
-                "%.4f mm + 0.15 s at %.3f mm/s)\n",
-                (atRelease - start) * 1e3, (rest - atRelease) * 1e3, stopBoundM() * 1e3,
-                rampDownM() * 1e3, jogSpeed() * 1e3);
+    std::printf(
+        "[measured] held %.3f mm in 2 s; after release %.4f mm (bound %.4f mm: ramp "
+        "%.4f mm + 0.15 s at %.3f mm/s)\n",
+        (atRelease - start) * 1e3, (rest - atRelease) * 1e3, stopBoundM() * 1e3, rampDownM() * 1e3,
+        jogSpeed() * 1e3);
     EXPECT_GE(rest - atRelease, 0.0);
     EXPECT_LE(rest - atRelease, stopBoundM());
     EXPECT_TRUE(reasonOf(console()).contains(QLatin1String("released")))
@@ -373,9 +376,10 @@ TEST_F(ConsoleJog, HeldPlusKeyJogsAndAutoRepeatNeitherRestartsNorExtends) {
     }
     ASSERT_TRUE(waitJogAtRest(console()));
     const double rest = legLength(console(), kLeg);
-    std::printf("[measured] key held %.3f mm; after key release %.4f mm (bound %.4f mm + the "
-                "0.5 s of stray repeats must add nothing)\n",
-                (atRelease - start) * 1e3, (rest - atRelease) * 1e3, stopBoundM() * 1e3);
+    std::printf(
+        "[measured] key held %.3f mm; after key release %.4f mm (bound %.4f mm + the "
+        "0.5 s of stray repeats must add nothing)\n",
+        (atRelease - start) * 1e3, (rest - atRelease) * 1e3, stopBoundM() * 1e3);
     EXPECT_EQ(latest(console()).jog.started, started + 1) << "auto-repeat started a jog";
     EXPECT_LE(rest - atRelease, stopBoundM());
     EXPECT_TRUE(reasonOf(console()).contains(QLatin1String("released")))
@@ -418,13 +422,16 @@ TEST_F(ConsoleJog, OneIncrementalClickMovesTheLegsEncoderByOneStep) {
     const double movedJog = after.jog.actual[kLeg] - before.jog.actual[kLeg];
     const double commanded = after.jog.commanded[kLeg] - before.jog.commanded[kLeg];
     ASSERT_TRUE(waitUntil(
-        [&] { return std::abs(millimetresOf(label("jogCommanded1")) - commandedBefore - 1.0) < 2e-3; },
+        [&] {
+            return std::abs(millimetresOf(label("jogCommanded1")) - commandedBefore - 1.0) < 2e-3;
+        },
         2.0));
     const double shownCommanded = millimetresOf(label("jogCommanded1")) - commandedBefore;
-    std::printf("[measured] 1 mm step: encoder %.5f mm (legs[].lengthM), %.5f mm (jog.actual), "
-                "commanded %.6f mm, readout commanded %+.3f mm; error %.2f µm = %.2f counts\n",
-                moved * 1e3, movedJog * 1e3, commanded * 1e3, shownCommanded,
-                (moved - 0.001) * 1e6, (moved - 0.001) / kLegCountM);
+    std::printf(
+        "[measured] 1 mm step: encoder %.5f mm (legs[].lengthM), %.5f mm (jog.actual), "
+        "commanded %.6f mm, readout commanded %+.3f mm; error %.2f µm = %.2f counts\n",
+        moved * 1e3, movedJog * 1e3, commanded * 1e3, shownCommanded, (moved - 0.001) * 1e6,
+        (moved - 0.001) / kLegCountM);
     // Each reading is quantised to a count (0.6 µm), so a difference of two readings is within
     // two counts; the servo's static error near home changes by less than that over 1 mm
     // (README: 1.00037 mm measured, 0.6 counts).

@@ -82,8 +82,8 @@ std::int64_t addTrackOf3C48(app::Console& c, double durationS) {
     if (duration != nullptr) duration->setValue(durationS);
     qint64 added = 0;
     QString refused;
-    const auto a = QObject::connect(page, &ObservationsPage::observationAdded,
-                                    [&](qint64 id) { added = id; });
+    const auto a =
+        QObject::connect(page, &ObservationsPage::observationAdded, [&](qint64 id) { added = id; });
     const auto r = QObject::connect(page, &ObservationsPage::addRefused,
                                     [&](const QString& why) { refused = why; });
     auto* add = find(w, "addToQueue");
@@ -114,8 +114,8 @@ TEST(ConsoleObservation, ClickedThroughWithHoldResumeAndStopFromTrackingAndHoldi
     ASSERT_NE(first, 0);
     auto* queue = w.findChild<QueueView*>(QStringLiteral("queueView"));
     ASSERT_NE(queue, nullptr);
-    ASSERT_TRUE(waitUntil([&] { return queue->stateText(first).contains(QLatin1String("Queued")); },
-                          5.0));
+    ASSERT_TRUE(
+        waitUntil([&] { return queue->stateText(first).contains(QLatin1String("Queued")); }, 5.0));
     QTest::mouseClick(find(w, "queueRun"), Qt::LeftButton);
 
     // Observing (after the slew and the preadjustment, which the machine also tracks): the
@@ -131,8 +131,7 @@ TEST(ConsoleObservation, ClickedThroughWithHoldResumeAndStopFromTrackingAndHoldi
     ASSERT_TRUE(hold->isEnabled());
     QTest::mouseClick(hold, Qt::LeftButton);
     ASSERT_TRUE(waitUntil([&] { return machineState(c) == SupervisorState::Holding; }, 3.0));
-    EXPECT_TRUE(waitUntil(
-        [&] { return !w.stateStrip().reasonText().isEmpty(); }, 2.0));
+    EXPECT_TRUE(waitUntil([&] { return !w.stateStrip().reasonText().isEmpty(); }, 2.0));
     EXPECT_FALSE(find(w, "holdButton")->isEnabled());
     auto* resume = find(w, "resumeButton");
     ASSERT_TRUE(waitUntil([&] { return resume->isEnabled(); }, 2.0));

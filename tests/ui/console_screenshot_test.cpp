@@ -42,7 +42,8 @@ TEST(ConsoleScreenshot, TheWholeWindowWithThe3DViewDrawn) {
     // STOP is drawn in its red; the SIMULATION banner in its amber.
     auto* stop = test::find(w, "stopButton");
     const QRect stopRect(stop->mapTo(&w, QPoint(0, 0)), stop->size());
-    EXPECT_GT(countNear(shot, stopRect, QColor(0xc8, 0x14, 0x14), 24), stopRect.width() * stopRect.height() / 3);
+    EXPECT_GT(countNear(shot, stopRect, QColor(0xc8, 0x14, 0x14), 24),
+              stopRect.width() * stopRect.height() / 3);
     auto* banner = test::find<QWidget>(w, "simulationBanner");
     const QRect bannerRect(banner->mapTo(&w, QPoint(0, 0)), banner->size());
     EXPECT_GT(countNear(shot, bannerRect, QColor(0xe0, 0xa0, 0x00), 16),
@@ -58,7 +59,8 @@ TEST(ConsoleScreenshot, TheWholeWindowWithThe3DViewDrawn) {
     EXPECT_LT(backgroundPixels, area * 85 / 100) << "the 3D view looks blank";
     std::set<QRgb> colours;
     for (int y = sceneRect.top(); y < sceneRect.bottom(); y += 3)
-        for (int x = sceneRect.left(); x < sceneRect.right(); x += 3) colours.insert(shot.pixel(x, y));
+        for (int x = sceneRect.left(); x < sceneRect.right(); x += 3)
+            colours.insert(shot.pixel(x, y));
     EXPECT_GT(colours.size(), 200u) << "too few colours for towers, cables, dish and cabin";
 }
 

@@ -69,8 +69,7 @@ TEST(ConsoleState, StopFromEveryStateReachesEStop) {
     ASSERT_TRUE(waitUntil([&] { return home->isEnabled(); }, 5.0));
     test::pressAndHold(*home);
     service::ServiceSnapshot s;
-    ASSERT_TRUE(waitUntil(
-        [&] { return console->service().latest(s) && s.homingInProgress; }, 5.0));
+    ASSERT_TRUE(waitUntil([&] { return console->service().latest(s) && s.homingInProgress; }, 5.0));
     expectStopReachesEStop(*console, "homing");
 
     // Homed, then F1 with the keyboard focus in a text field: it must not type, it stops.
@@ -122,8 +121,7 @@ TEST(ConsoleState, OnlyValidActionsAreEnabledAndHomeNeedsAHeldPress) {
     EXPECT_FALSE(s.homingInProgress);
     // Held: homing starts.
     test::pressAndHold(*home);
-    EXPECT_TRUE(waitUntil(
-        [&] { return console->service().latest(s) && s.homingInProgress; }, 3.0));
+    EXPECT_TRUE(waitUntil([&] { return console->service().latest(s) && s.homingInProgress; }, 3.0));
 }
 
 TEST(ConsoleState, ARefusedCommandShowsTheCoresReason) {
@@ -154,8 +152,8 @@ TEST(ConsoleState, SimulationBannerAndTheSimulatedClockAreShown) {
     EXPECT_TRUE(banner->isVisible());
     EXPECT_TRUE(banner->text().startsWith(QLatin1String("SIMULATION")));
     auto* clock = find<QLabel>(console->window(), "skyClock");
-    ASSERT_TRUE(waitUntil([&] { return clock->text().contains(QLatin1String("2026-12-18 01:00")); },
-                          3.0))
+    ASSERT_TRUE(
+        waitUntil([&] { return clock->text().contains(QLatin1String("2026-12-18 01:00")); }, 3.0))
         << clock->text().toStdString();
     // The LST follows the simulated UTC at the site: the snapshot's, formatted.
     service::ServiceSnapshot s;

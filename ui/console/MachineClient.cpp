@@ -88,7 +88,9 @@ void MachineClient::eStop() {
     send(service::Command::operatorCommand(OperatorCommand::EStop), tr("E-stop"));
 }
 
-void MachineClient::refreshQueue() { emit listQueue(); }
+void MachineClient::refreshQueue() {
+    emit listQueue();
+}
 
 void MachineClient::onReply(quint64 id, const QString& what, const service::CommandReply& reply,
                             bool queueEdit) {

@@ -79,7 +79,8 @@ void MainWindow::addPage(const QString& key, QWidget* page, const QString& title
     if (index < 9) {
         auto* action = new QAction(this);
         action->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + index)));
-        connect(action, &QAction::triggered, this, [this, index] { pages_->setCurrentIndex(index); });
+        connect(action, &QAction::triggered, this,
+                [this, index] { pages_->setCurrentIndex(index); });
         addAction(action);
     }
 }
@@ -108,17 +109,17 @@ QStringList MainWindow::pageKeys() const {
 void MainWindow::onSnapshot(const service::ServiceSnapshot& s) {
     clock_->showTime(s);
     if (client_.link().simulated())
-        banner_->setSimulated(
-            true, tr("all devices simulated; simulated UTC %1")
-                      .arg(QString::fromStdString(sky::formatIso8601(s.utcUnixS))));
+        banner_->setSimulated(true,
+                              tr("all devices simulated; simulated UTC %1")
+                                  .arg(QString::fromStdString(sky::formatIso8601(s.utcUnixS))));
 }
 
 void MainWindow::onReply(const QString& what, const service::CommandReply& reply) {
     const QString when = QString::fromStdString(sky::formatIso8601(reply.utcUnixS));
-    replyLine_->setText(reply.accepted
-                            ? tr("%1 %2: accepted").arg(when, what)
-                            : tr("%1 %2: refused — %3")
-                                  .arg(when, what, QString::fromUtf8(reply.reason.c_str())));
+    replyLine_->setText(
+        reply.accepted
+            ? tr("%1 %2: accepted").arg(when, what)
+            : tr("%1 %2: refused — %3").arg(when, what, QString::fromUtf8(reply.reason.c_str())));
 }
 
 void MainWindow::restoreLayout() {
@@ -133,8 +134,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
     settings.setValue(QStringLiteral("window/page"),
-                      pages_->currentIndex() >= 0 ? pageAt(pages_->currentIndex())->objectName().mid(5)
-                                                  : QString());
+                      pages_->currentIndex() >= 0
+                          ? pageAt(pages_->currentIndex())->objectName().mid(5)
+                          : QString());
     QMainWindow::closeEvent(event);
 }
 

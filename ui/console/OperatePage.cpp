@@ -41,8 +41,9 @@ OperatePage::OperatePage(MachineClient& client, QWidget* parent)
         auto* b = new QPushButton(tr(p.name), left);
         b->setObjectName(QStringLiteral("camera_%1").arg(toString(p.preset)));
         b->setAccessibleName(tr("Camera: %1").arg(tr(p.name)));
-        b->setToolTip(tr("Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms")
-                          .arg(tr(p.name), QLatin1String(p.key)));
+        b->setToolTip(
+            tr("Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms")
+                .arg(tr(p.name), QLatin1String(p.key)));
         b->setShortcut(QKeySequence(QLatin1String(p.key)));
         const CameraPreset preset = p.preset;
         connect(b, &QPushButton::clicked, this, [this, preset] { view_->setCameraPreset(preset); });
@@ -102,7 +103,9 @@ PlotFrame toPlotFrame(const service::SeriesSample& s) {
     return f;
 }
 
-void OperatePage::setPathAhead(const Polyline& pointsM) { feeder_->setPathAhead(pointsM); }
+void OperatePage::setPathAhead(const Polyline& pointsM) {
+    feeder_->setPathAhead(pointsM);
+}
 
 void OperatePage::onSnapshot(const service::ServiceSnapshot& s) {
     if (s.plannedPathVersion != pathVersion_) {
@@ -112,15 +115,14 @@ void OperatePage::onSnapshot(const service::ServiceSnapshot& s) {
     }
     if (isVisible()) feeder_->offer(s);
     const Vec6& c = s.cabinEstimatePose;
-    QString text = s.haveCabin
-                       ? tr("Cabin (tracker)  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °")
-                             .arg(c[0], 0, 'f', 4)
-                             .arg(c[1], 0, 'f', 4)
-                             .arg(c[2], 0, 'f', 4)
-                             .arg(c[3] * 180.0 / M_PI, 0, 'f', 3)
-                             .arg(c[4] * 180.0 / M_PI, 0, 'f', 3)
-                             .arg(c[5] * 180.0 / M_PI, 0, 'f', 3)
-                       : tr("Cabin: no tracker sample yet");
+    QString text = s.haveCabin ? tr("Cabin (tracker)  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °")
+                                     .arg(c[0], 0, 'f', 4)
+                                     .arg(c[1], 0, 'f', 4)
+                                     .arg(c[2], 0, 'f', 4)
+                                     .arg(c[3] * 180.0 / M_PI, 0, 'f', 3)
+                                     .arg(c[4] * 180.0 / M_PI, 0, 'f', 3)
+                                     .arg(c[5] * 180.0 / M_PI, 0, 'f', 3)
+                               : tr("Cabin: no tracker sample yet");
     // The desired feed is zero until the controller has a path (the focal surface never
     // passes through the origin, which is the reflector's vertex).
     if (s.desiredFeed.positionM.norm() > 0.0) {
@@ -131,8 +133,8 @@ void OperatePage::onSnapshot(const service::ServiceSnapshot& s) {
                                         .arg(f[2], 0, 'f', 4);
         if (client_.link().simulated()) {
             const double errMm = (s.plantTrueFeedM - f).norm() * 1e3;
-            text += QLatin1Char('\n') +
-                    tr("SIMULATION truth: feed error %1 mm").arg(errMm, 0, 'f', 3);
+            text +=
+                QLatin1Char('\n') + tr("SIMULATION truth: feed error %1 mm").arg(errMm, 0, 'f', 3);
         }
     }
     if (readout_->text() != text) readout_->setText(text);

@@ -7,8 +7,7 @@ constexpr double kTrailSpacingM = 0.002;  ///< a new trail point every 2 mm of f
 constexpr std::size_t kTrailPoints = 20000;
 }  // namespace
 
-SceneBuildWorker::SceneBuildWorker(const Config& config,
-                                   std::optional<service::PlantDrawing> plant)
+SceneBuildWorker::SceneBuildWorker(const Config& config, std::optional<service::PlantDrawing> plant)
     : builder_(config) {
     if (plant) {
         TruthInput t;

@@ -45,7 +45,8 @@ class SceneFeeder : public QObject {
 
   signals:
     void sceneReady(const m3::ui::SceneState& state);
-    void buildRequested(const m3::service::ServiceSnapshot& snapshot, const m3::ui::Polyline& ahead);
+    void buildRequested(const m3::service::ServiceSnapshot& snapshot,
+                        const m3::ui::Polyline& ahead);
 
   private:
     QThread thread_;

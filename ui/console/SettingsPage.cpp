@@ -15,10 +15,8 @@ SettingsPage::SettingsPage(const QString& about, QWidget* parent) : QWidget(pare
     theme_->setObjectName(QStringLiteral("themeChoice"));
     theme_->addItem(tr("Dark (control room at night)"), QStringLiteral("dark"));
     theme_->addItem(tr("Light"), QStringLiteral("light"));
-    theme_->setCurrentIndex(parseTheme(settings.value(QStringLiteral("theme")).toString()) ==
-                                    Theme::Light
-                                ? 1
-                                : 0);
+    theme_->setCurrentIndex(
+        parseTheme(settings.value(QStringLiteral("theme")).toString()) == Theme::Light ? 1 : 0);
     theme_->setAccessibleName(tr("Theme"));
     theme_->setToolTip(tr("The console's colours; applied at once"));
     form->addRow(tr("Theme"), theme_);

@@ -5,8 +5,9 @@ namespace m3::ui {
 SimulationBanner::SimulationBanner(QWidget* parent) : QLabel(parent) {
     setObjectName(QStringLiteral("simulationBanner"));
     setAlignment(Qt::AlignCenter);
-    setStyleSheet(QStringLiteral("QLabel#simulationBanner { background: #e0a000; color: black;"
-                                 " font-weight: bold; font-size: 12pt; padding: 3px; }"));
+    setStyleSheet(
+        QStringLiteral("QLabel#simulationBanner { background: #e0a000; color: black;"
+                       " font-weight: bold; font-size: 12pt; padding: 3px; }"));
     setAccessibleName(tr("Simulation mode"));
     // Its text changes every second (the simulated UTC): never let that relayout the window.
     setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);

@@ -26,9 +26,9 @@ SkyClock::SkyClock(QWidget* parent) : QLabel(parent) {
     setFont(f);
     // A fixed width: the text changes every second, and a label that changes its size hint
     // makes the whole window lay out and repaint again.
-    setMinimumWidth(fontMetrics().horizontalAdvance(
-                        QStringLiteral("UTC 0000-00-00 00:00:00Z   LST 00:00:00")) +
-                    8);
+    setMinimumWidth(
+        fontMetrics().horizontalAdvance(QStringLiteral("UTC 0000-00-00 00:00:00Z   LST 00:00:00")) +
+        8);
     setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
 }
 
@@ -37,7 +37,8 @@ void SkyClock::showTime(const service::ServiceSnapshot& s) {
         setText(tr("UTC —  LST —"));
         return;
     }
-    const QString utc = QString::fromStdString(sky::formatIso8601(s.utcUnixS)).replace(QLatin1Char('T'), QLatin1Char(' '));
+    const QString utc = QString::fromStdString(sky::formatIso8601(s.utcUnixS))
+                            .replace(QLatin1Char('T'), QLatin1Char(' '));
     setText(tr("UTC %1   LST %2").arg(utc, formatSiderealTime(s.localSiderealDeg)));
 }
 

@@ -35,7 +35,8 @@ ValidActions validActions(SupervisorState state, bool homingInProgress) {
     using S = SupervisorState;
     a.reset = state == S::EStop || state == S::Fault;
     a.enable = state == S::Disabled;
-    a.disable = (state == S::Enabled || state == S::Homed || state == S::Ready) && !homingInProgress;
+    a.disable =
+        (state == S::Enabled || state == S::Homed || state == S::Ready) && !homingInProgress;
     a.home = (state == S::Enabled && !homingInProgress) || state == S::Homed || state == S::Ready;
     a.hold = state == S::Preadjusting || state == S::Tracking;
     a.resume = state == S::Holding;
@@ -88,8 +89,8 @@ StateStrip::StateStrip(MachineClient& client, QWidget* parent) : QWidget(parent)
     abort_ = new HoldToConfirmButton(QString(), this);
     abort_->setObjectName(QStringLiteral("abortButton"));
     abort_->setMinimumHeight(30);
-    for (QWidget* w : std::initializer_list<QWidget*>{reset_, enable_, disable_, home_, hold_,
-                                                      resume_, abort_})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{reset_, enable_, disable_, home_, hold_, resume_, abort_})
         actions->addWidget(w);
     reason_ = new QLabel(this);
     reason_->setObjectName(QStringLiteral("stateReason"));
@@ -142,7 +143,8 @@ void StateStrip::retranslate() {
     disable_->setToolTip(tr("Drives off, brakes on (Ctrl+D)"));
     disable_->setShortcut(QKeySequence(QStringLiteral("Ctrl+D")));
     home_->setText(tr("Home (hold)"));
-    home_->setToolTip(tr("Home the winches and legs: the machine moves. Press and hold to confirm"));
+    home_->setToolTip(
+        tr("Home the winches and legs: the machine moves. Press and hold to confirm"));
     hold_->setText(tr("Hold"));
     hold_->setToolTip(tr("Hold the running observation where it is (Ctrl+H)"));
     hold_->setShortcut(QKeySequence(QStringLiteral("Ctrl+H")));

@@ -51,7 +51,9 @@ QString axisName(JogKind kind, int axis) {
     return {};
 }
 
-QString millimetres(double metres) { return QString::number(metres * 1e3, 'f', 3); }
+QString millimetres(double metres) {
+    return QString::number(metres * 1e3, 'f', 3);
+}
 
 }  // namespace
 
@@ -63,8 +65,9 @@ JogPage::JogPage(MachineClient& client, QWidget* parent) : QWidget(parent), clie
     enter_ = new HoldToConfirmButton(tr("Enter commissioning mode (hold)"), this);
     enter_->setObjectName(QStringLiteral("enterCommissioning"));
     enter_->setAccessibleName(enter_->text());
-    enter_->setToolTip(tr("Jogs move single axes by hand. Only when homed and no observation "
-                          "runs. Press and hold to confirm"));
+    enter_->setToolTip(
+        tr("Jogs move single axes by hand. Only when homed and no observation "
+           "runs. Press and hold to confirm"));
     leave_ = new QPushButton(tr("Leave commissioning mode"), this);
     leave_->setObjectName(QStringLiteral("leaveCommissioning"));
     leave_->setAccessibleName(leave_->text());
@@ -159,9 +162,8 @@ JogPage::JogPage(MachineClient& client, QWidget* parent) : QWidget(parent), clie
             });
             // A held button also releases when the window loses the focus (its focus-out):
             // the stop's reason says which it was.
-            connect(b, &QPushButton::released, this, [this] {
-                release(isActiveWindow() ? tr("released") : tr("focus lost"));
-            });
+            connect(b, &QPushButton::released, this,
+                    [this] { release(isActiveWindow() ? tr("released") : tr("focus lost")); });
         }
     }
     layout->addWidget(axes);
@@ -172,10 +174,10 @@ JogPage::JogPage(MachineClient& client, QWidget* parent) : QWidget(parent), clie
     layout->addWidget(reason_);
     layout->addStretch(1);
 
-    renew_.setInterval(std::max(20, static_cast<int>(client_.config().jog.deadmanS * 1000.0 / 3.0)));
-    connect(&renew_, &QTimer::timeout, this, [this] {
-        client_.send(service::Command::jogRenew(), tr("jog renew"));
-    });
+    renew_.setInterval(
+        std::max(20, static_cast<int>(client_.config().jog.deadmanS * 1000.0 / 3.0)));
+    connect(&renew_, &QTimer::timeout, this,
+            [this] { client_.send(service::Command::jogRenew(), tr("jog renew")); });
     connect(enter_, &HoldToConfirmButton::confirmed, this, [this] {
         const service::ServiceSnapshot& s = client_.snapshot();
         if (s.state != SupervisorState::Homed) {
@@ -230,9 +232,13 @@ void JogPage::selectKind(JogKind kind) {
     kinds_->button(static_cast<int>(kind))->click();
 }
 
-void JogPage::setContinuous(bool continuous) { modes_->button(continuous ? 0 : 1)->click(); }
+void JogPage::setContinuous(bool continuous) {
+    modes_->button(continuous ? 0 : 1)->click();
+}
 
-void JogPage::selectStepIndex(int index) { step_->setCurrentIndex(index); }
+void JogPage::selectStepIndex(int index) {
+    step_->setCurrentIndex(index);
+}
 
 void JogPage::rebuildAxes() {
     const JogConfig& jog = client_.config().jog;
@@ -256,8 +262,7 @@ void JogPage::rebuildAxes() {
     }
     const int keep = step_->currentIndex();
     step_->clear();
-    for (double s : jogSteps(jog, kind_))
-        step_->addItem(tr("%1 mm").arg(s * 1e3, 0, 'g', 3), s);
+    for (double s : jogSteps(jog, kind_)) step_->addItem(tr("%1 mm").arg(s * 1e3, 0, 'g', 3), s);
     step_->setCurrentIndex(std::clamp(keep, 0, step_->count() - 1));
     const double speed = jogSpeedFraction(speed_->value()) * jogMaxSpeed(jog, kind_);
     speedLabel_->setText(tr("%1 mm/s").arg(speed * 1e3, 0, 'g', 3));
@@ -282,8 +287,7 @@ void JogPage::setCommissioning(bool on, const QString& why) {
     modeLabel_->setText(on ? tr("COMMISSIONING MODE: jogs move the machine by hand")
                            : tr("Operation mode: jogs are locked") +
                                  (why.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(why)));
-    modeLabel_->setStyleSheet(on ? QStringLiteral("color:#ffb000; font-weight:bold;")
-                                 : QString());
+    modeLabel_->setStyleSheet(on ? QStringLiteral("color:#ffb000; font-weight:bold;") : QString());
     updateEnabled();
 }
 
@@ -294,9 +298,9 @@ void JogPage::press(int axis, int direction) {
         if (heldAxis_ >= 0) return;  // one jog at a time
         heldAxis_ = axis;
         heldDirection_ = direction;
-        client_.send(service::Command::jogStart(
-                         JogRequest::continuous(kind_, axis, direction, fraction)),
-                     tr("jog %1 %2").arg(axisName(kind_, axis), direction > 0 ? "+" : "−"));
+        client_.send(
+            service::Command::jogStart(JogRequest::continuous(kind_, axis, direction, fraction)),
+            tr("jog %1 %2").arg(axisName(kind_, axis), direction > 0 ? "+" : "−"));
         renew_.start();
         return;
     }
@@ -347,8 +351,8 @@ void JogPage::onSnapshot(const service::ServiceSnapshot& s) {
     // Any state change or alarm ends commissioning mode (the core has cancelled the jog).
     if (commissioning_ && (s.state != lastState_ || s.alarmsTotal != lastAlarms_)) {
         if (s.state != SupervisorState::Homed)
-            setCommissioning(false, tr("the machine left Homed: %1")
-                                        .arg(QLatin1String(toString(s.state))));
+            setCommissioning(
+                false, tr("the machine left Homed: %1").arg(QLatin1String(toString(s.state))));
         else if (s.alarmsTotal != lastAlarms_)
             setCommissioning(false, tr("alarm: %1").arg(QString::fromUtf8(s.newAlarms[0].c_str())));
     }

@@ -9,16 +9,23 @@ namespace {
 
 QString statName(const QString& stat) {
     if (stat == QLatin1String("rms")) return QCoreApplication::translate("ReplayFigureText", "rms");
-    if (stat == QLatin1String("peak")) return QCoreApplication::translate("ReplayFigureText", "peak");
-    if (stat == QLatin1String("median")) return QCoreApplication::translate("ReplayFigureText", "median");
-    if (stat == QLatin1String("p99")) return QCoreApplication::translate("ReplayFigureText", "99th percentile");
-    if (stat == QLatin1String("max")) return QCoreApplication::translate("ReplayFigureText", "largest");
+    if (stat == QLatin1String("peak"))
+        return QCoreApplication::translate("ReplayFigureText", "peak");
+    if (stat == QLatin1String("median"))
+        return QCoreApplication::translate("ReplayFigureText", "median");
+    if (stat == QLatin1String("p99"))
+        return QCoreApplication::translate("ReplayFigureText", "99th percentile");
+    if (stat == QLatin1String("max"))
+        return QCoreApplication::translate("ReplayFigureText", "largest");
     return stat;
 }
 
 QString span(const ReplayFigure& f) {
-    if (std::isnan(f.windowFromS) || std::isnan(f.windowToS)) return QCoreApplication::translate("ReplayFigureText", "no such cycle");
-    return QCoreApplication::translate("ReplayFigureText", "%1–%2 s").arg(f.windowFromS, 0, 'f', 2).arg(f.windowToS, 0, 'f', 2);
+    if (std::isnan(f.windowFromS) || std::isnan(f.windowToS))
+        return QCoreApplication::translate("ReplayFigureText", "no such cycle");
+    return QCoreApplication::translate("ReplayFigureText", "%1–%2 s")
+        .arg(f.windowFromS, 0, 'f', 2)
+        .arg(f.windowToS, 0, 'f', 2);
 }
 
 }  // namespace
@@ -29,40 +36,59 @@ QString figureLabel(const ReplayFigure& f) {
     const QString head = parts.front();
     const QString last = parts.back();
     if (head == QLatin1String("cabin_error_mm") || head == QLatin1String("feed_error_mm")) {
-        const QString what = head.startsWith(QLatin1String("cabin"))
-                                 ? QCoreApplication::translate("ReplayFigureText", "Cabin position error %1, %2")
-                                 : QCoreApplication::translate("ReplayFigureText", "Feed position error %1, %2");
+        const QString what =
+            head.startsWith(QLatin1String("cabin"))
+                ? QCoreApplication::translate("ReplayFigureText", "Cabin position error %1, %2")
+                : QCoreApplication::translate("ReplayFigureText", "Feed position error %1, %2");
         return what.arg(parts.value(1).toUpper(), statName(last));
     }
     if (head == QLatin1String("feed_orientation_error_arcmin"))
-        return QCoreApplication::translate("ReplayFigureText", "Feed orientation error, %1").arg(statName(last));
+        return QCoreApplication::translate("ReplayFigureText", "Feed orientation error, %1")
+            .arg(statName(last));
     if (head == QLatin1String("planner_ms"))
-        return QCoreApplication::translate("ReplayFigureText", "Planner time per step, %1").arg(statName(last));
+        return QCoreApplication::translate("ReplayFigureText", "Planner time per step, %1")
+            .arg(statName(last));
     if (head == QLatin1String("loop_us"))
-        return QCoreApplication::translate("ReplayFigureText", "Controller cycle time, %1").arg(statName(last));
-    if (key == QLatin1String("samples")) return QCoreApplication::translate("ReplayFigureText", "Tracking cycles");
+        return QCoreApplication::translate("ReplayFigureText", "Controller cycle time, %1")
+            .arg(statName(last));
+    if (key == QLatin1String("samples"))
+        return QCoreApplication::translate("ReplayFigureText", "Tracking cycles");
     if (key == QLatin1String("cabin_error_reduction_percent"))
-        return QCoreApplication::translate("ReplayFigureText", "Cabin error reduced on the feed (worse of X, Y)");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Cabin error reduced on the feed (worse of X, Y)");
     if (key == QLatin1String("cabin_peak_to_peak_first_20s_mm"))
-        return QCoreApplication::translate("ReplayFigureText", "Cabin error peak to peak, first 20 s (worst axis)");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Cabin error peak to peak, first 20 s (worst axis)");
     if (key == QLatin1String("feed_peak_initial_mm"))
-        return QCoreApplication::translate("ReplayFigureText", "Feed error peak, first 20 s (worst axis)");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Feed error peak, first 20 s (worst axis)");
     if (key == QLatin1String("feed_peak_steady_mm"))
-        return QCoreApplication::translate("ReplayFigureText", "Feed error peak, after 20 s (worst axis)");
-    if (key == QLatin1String("waits.count")) return QCoreApplication::translate("ReplayFigureText", "Judge-and-wait pauses");
-    if (key == QLatin1String("waits.total_s")) return QCoreApplication::translate("ReplayFigureText", "Judge-and-wait pauses, total");
-    if (key == QLatin1String("alarms")) return QCoreApplication::translate("ReplayFigureText", "Alarms");
-    if (key == QLatin1String("max_feed_step_mm")) return QCoreApplication::translate("ReplayFigureText", "Largest step of the desired feed");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Feed error peak, after 20 s (worst axis)");
+    if (key == QLatin1String("waits.count"))
+        return QCoreApplication::translate("ReplayFigureText", "Judge-and-wait pauses");
+    if (key == QLatin1String("waits.total_s"))
+        return QCoreApplication::translate("ReplayFigureText", "Judge-and-wait pauses, total");
+    if (key == QLatin1String("alarms"))
+        return QCoreApplication::translate("ReplayFigureText", "Alarms");
+    if (key == QLatin1String("max_feed_step_mm"))
+        return QCoreApplication::translate("ReplayFigureText", "Largest step of the desired feed");
     if (key == QLatin1String("tracker_deviation_max_mm"))
-        return QCoreApplication::translate("ReplayFigureText", "Tracker against encoders, largest deviation");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Tracker against encoders, largest deviation");
     if (key == QLatin1String("tracker_deviation_change_max_mm"))
-        return QCoreApplication::translate("ReplayFigureText", "Tracker against encoders, largest change");
-    if (key == QLatin1String("loop_timing.cycles")) return QCoreApplication::translate("ReplayFigureText", "Real-time cycles timed");
-    if (key == QLatin1String("loop_timing.period_ms_median")) return QCoreApplication::translate("ReplayFigureText", "Real-time period, median");
-    if (key == QLatin1String("loop_timing.overruns")) return QCoreApplication::translate("ReplayFigureText", "Real-time overruns");
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Tracker against encoders, largest change");
+    if (key == QLatin1String("loop_timing.cycles"))
+        return QCoreApplication::translate("ReplayFigureText", "Real-time cycles timed");
+    if (key == QLatin1String("loop_timing.period_ms_median"))
+        return QCoreApplication::translate("ReplayFigureText", "Real-time period, median");
+    if (key == QLatin1String("loop_timing.overruns"))
+        return QCoreApplication::translate("ReplayFigureText", "Real-time overruns");
     if (key == QLatin1String("loop_timing.jitter_ms_p99"))
         return QCoreApplication::translate("ReplayFigureText", "Real-time jitter, 99th percentile");
-    if (key == QLatin1String("loop_timing.jitter_ms_max")) return QCoreApplication::translate("ReplayFigureText", "Real-time jitter, largest");
+    if (key == QLatin1String("loop_timing.jitter_ms_max"))
+        return QCoreApplication::translate("ReplayFigureText", "Real-time jitter, largest");
     return key;
 }
 
@@ -77,7 +103,8 @@ QString figureNumberText(const ReplayFigure& f, double value) {
 }
 
 QString figureValueText(const ReplayFigure& f) {
-    return f.value ? figureNumberText(f, *f.value) : QCoreApplication::translate("ReplayFigureText", "unavailable");
+    return f.value ? figureNumberText(f, *f.value)
+                   : QCoreApplication::translate("ReplayFigureText", "unavailable");
 }
 
 QString figureWindowText(const ReplayFigure& f) {
@@ -86,11 +113,17 @@ QString figureWindowText(const ReplayFigure& f) {
         case FigureWindow::Tracking:
             return QCoreApplication::translate("ReplayFigureText", "tracking, %1").arg(span(f));
         case FigureWindow::TrackingFirst20s:
-            return QCoreApplication::translate("ReplayFigureText", "tracking within 20 s of the start, %1").arg(span(f));
+            return QCoreApplication::translate("ReplayFigureText",
+                                               "tracking within 20 s of the start, %1")
+                .arg(span(f));
         case FigureWindow::TrackingAfter20s:
-            return QCoreApplication::translate("ReplayFigureText", "tracking after the first 20 s, %1").arg(span(f));
+            return QCoreApplication::translate("ReplayFigureText",
+                                               "tracking after the first 20 s, %1")
+                .arg(span(f));
         case FigureWindow::First20s:
-            return QCoreApplication::translate("ReplayFigureText", "first 20 s from the start, preadjustment included, %1").arg(span(f));
+            return QCoreApplication::translate(
+                       "ReplayFigureText", "first 20 s from the start, preadjustment included, %1")
+                .arg(span(f));
         case FigureWindow::WholeRun:
             return QCoreApplication::translate("ReplayFigureText", "the whole run");
         case FigureWindow::RealTimeLoop:

@@ -71,8 +71,8 @@ std::array<SceneCable, kCableCount> buildCables(
                 continue;
             }
             SceneCable& c = cables[i];
-            c.points = sampleCatenary(cable, g.anchorGlobalM, top, sol.horizontalN,
-                                      sol.verticalTopN, l0);
+            c.points =
+                sampleCatenary(cable, g.anchorGlobalM, top, sol.horizontalN, sol.verticalTopN, l0);
             c.tensionN = sol.tensionBottomN();
             c.towerTensionN = sol.tensionTopN();
             c.minTensionN = model.minTensionN;

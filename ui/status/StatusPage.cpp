@@ -532,10 +532,9 @@ void StatusPage::onSnapshot(const service::ServiceSnapshot& s) {
         const service::WinchStatus& w = s.winches[k];
         // Without a plan the controller knows no tension (the supervisor checks the window's
         // middle then): say so rather than show that number as if it were one.
-        QTableWidgetItem* t = setCell(cables_, i, 0,
-                                      s.tensionFromPlan
-                                          ? QString::number(s.cableTensionN[k], 'f', 1)
-                                          : tr("— (no plan)"));
+        QTableWidgetItem* t = setCell(
+            cables_, i, 0,
+            s.tensionFromPlan ? QString::number(s.cableTensionN[k], 'f', 1) : tr("— (no plan)"));
         const bool outside = s.tensionFromPlan && (s.cableTensionN[k] < config.cable.minTensionN ||
                                                    s.cableTensionN[k] > config.cable.maxTensionN);
         t->setForeground(outside ? QBrush(Qt::red) : QBrush());
