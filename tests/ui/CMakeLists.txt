@@ -6,12 +6,17 @@ target_link_libraries(scene_builder_test PRIVATE m3_ui_scene_model GTest::gtest 
 target_compile_definitions(scene_builder_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scene_builder_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
 
+# The main of the Qt tests (a QApplication, offscreen unless the run chose a platform).
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+add_library(m3_qt_gtest_main STATIC QtGTestMain.cpp)
+target_link_libraries(m3_qt_gtest_main PUBLIC Qt6::Widgets GTest::gtest PRIVATE m3_warnings)
+
 set(M3_TEST_ARTEFACTS ${CMAKE_BINARY_DIR}/test-artefacts)
 file(MAKE_DIRECTORY ${M3_TEST_ARTEFACTS})
 
 find_program(XVFB_RUN xvfb-run)
 add_executable(scene_view_render_test scene_view_render_test.cpp)
-target_link_libraries(scene_view_render_test PRIVATE m3_ui_scene GTest::gtest m3_warnings)
+target_link_libraries(scene_view_render_test PRIVATE m3_qt_gtest_main m3_ui_scene GTest::gtest m3_warnings)
 target_compile_definitions(scene_view_render_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                          M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 if(XVFB_RUN)
@@ -22,7 +27,7 @@ if(XVFB_RUN)
 endif()
 
 add_executable(scene_view_fallback_test scene_view_fallback_test.cpp)
-target_link_libraries(scene_view_fallback_test PRIVATE m3_ui_scene GTest::gtest m3_warnings)
+target_link_libraries(scene_view_fallback_test PRIVATE m3_qt_gtest_main m3_ui_scene GTest::gtest m3_warnings)
 target_compile_definitions(scene_view_fallback_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME scene_view_fallback_offscreen COMMAND scene_view_fallback_test)
 set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 60
@@ -32,7 +37,7 @@ set_tests_properties(scene_view_fallback_offscreen PROPERTIES LABELS ui TIMEOUT 
 # OpenGL there). Real time: each test brings a machine up as an operator would.
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 add_executable(console_state_test console_state_test.cpp)
-target_link_libraries(console_state_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_link_libraries(console_state_test PRIVATE m3_qt_gtest_main m3_console Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(console_state_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(console_state_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
@@ -40,7 +45,7 @@ gtest_discover_tests(console_state_test DISCOVERY_TIMEOUT 60
 # The whole console under Xvfb (software OpenGL): the screenshot with the 3D view, as a test
 # artefact; and m3-console's own --screenshot as people and the README use it.
 add_executable(console_screenshot_test console_screenshot_test.cpp)
-target_link_libraries(console_screenshot_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_link_libraries(console_screenshot_test PRIVATE m3_qt_gtest_main m3_console Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(console_screenshot_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                           M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 if(XVFB_RUN)
@@ -59,7 +64,7 @@ endif()
 
 # The console in English and in Simplified Chinese (offscreen), a screenshot of each.
 add_executable(console_language_test console_language_test.cpp)
-target_link_libraries(console_language_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_link_libraries(console_language_test PRIVATE m3_qt_gtest_main m3_console Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(console_language_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 gtest_discover_tests(console_language_test DISCOVERY_TIMEOUT 60
@@ -80,7 +85,7 @@ gtest_discover_tests(replay_figures_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 
 # The replay page offscreen (its 3D view is the fallback there) on a real run's record.
 add_executable(replay_page_test replay_page_test.cpp)
-target_link_libraries(replay_page_test PRIVATE m3_ui_replay Qt6::Test GTest::gtest
+target_link_libraries(replay_page_test PRIVATE m3_qt_gtest_main m3_ui_replay Qt6::Test GTest::gtest
                                                nlohmann_json::nlohmann_json m3_warnings)
 target_compile_definitions(replay_page_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
                                                    M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
@@ -97,7 +102,7 @@ gtest_discover_tests(series_decimation_test DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 # The live plots page offscreen: window, pause, zoom, CSV and PNG exports, and the measured cost
 # of a whole run's appends and redraws (printed).
 add_executable(plots_page_test plots_page_test.cpp)
-target_link_libraries(plots_page_test PRIVATE m3_ui_plots GTest::gtest m3_warnings)
+target_link_libraries(plots_page_test PRIVATE m3_qt_gtest_main m3_ui_plots GTest::gtest m3_warnings)
 target_compile_definitions(plots_page_test PRIVATE M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
 gtest_discover_tests(plots_page_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
@@ -109,7 +114,7 @@ target_link_libraries(status_event_log_test PRIVATE m3_ui_status GTest::gtest GT
 gtest_discover_tests(status_event_log_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
 
 add_executable(status_page_test status_page_test.cpp)
-target_link_libraries(status_page_test PRIVATE m3_ui_status m3_machine_service GTest::gtest
+target_link_libraries(status_page_test PRIVATE m3_qt_gtest_main m3_ui_status m3_machine_service GTest::gtest
                                                m3_warnings)
 target_compile_definitions(status_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   M3_ARTEFACT_DIR="${M3_TEST_ARTEFACTS}")
@@ -129,7 +134,7 @@ gtest_discover_tests(observations_compute_test DISCOVERY_TIMEOUT 60 PROPERTIES L
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(observations_page_e2e_test observations_page_e2e_test.cpp)
-target_link_libraries(observations_page_e2e_test PRIVATE m3_ui_observations m3_machine_service
+target_link_libraries(observations_page_e2e_test PRIVATE m3_qt_gtest_main m3_ui_observations m3_machine_service
                                                          Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(observations_page_e2e_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME observations_page_e2e_offscreen COMMAND observations_page_e2e_test)
@@ -137,7 +142,7 @@ set_tests_properties(observations_page_e2e_offscreen PROPERTIES LABELS ui TIMEOU
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
 
 add_executable(observations_queue_view_test observations_queue_view_test.cpp)
-target_link_libraries(observations_queue_view_test PRIVATE m3_ui_observations Qt6::Test GTest::gtest
+target_link_libraries(observations_queue_view_test PRIVATE m3_qt_gtest_main m3_ui_observations Qt6::Test GTest::gtest
                                                            m3_warnings)
 target_compile_definitions(observations_queue_view_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME observations_queue_view_offscreen COMMAND observations_queue_view_test)
@@ -145,7 +150,7 @@ set_tests_properties(observations_queue_view_offscreen PROPERTIES LABELS ui TIME
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
 
 add_executable(observations_page_test observations_page_test.cpp)
-target_link_libraries(observations_page_test PRIVATE m3_ui_observations Qt6::Test GTest::gtest
+target_link_libraries(observations_page_test PRIVATE m3_qt_gtest_main m3_ui_observations Qt6::Test GTest::gtest
                                                      m3_warnings)
 target_compile_definitions(observations_page_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME observations_page_offscreen COMMAND observations_page_test)
@@ -156,7 +161,7 @@ set_tests_properties(observations_page_offscreen PROPERTIES LABELS ui TIMEOUT 12
 # about three minutes): bring-up, select, add, run, observing, hold, resume, STOP from tracking
 # and from holding.
 add_executable(console_observation_test console_observation_test.cpp)
-target_link_libraries(console_observation_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_link_libraries(console_observation_test PRIVATE m3_qt_gtest_main m3_console Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(console_observation_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME console_observation_offscreen COMMAND console_observation_test)
 set_tests_properties(console_observation_offscreen PROPERTIES LABELS ui TIMEOUT 600
@@ -166,7 +171,7 @@ set_tests_properties(console_observation_offscreen PROPERTIES LABELS ui TIMEOUT 
 # commissioning mode, continuous jogs held and released, keys, increments, a soft limit, and
 # the mode changes that end a jog. Real time: each test brings the machine up to Homed.
 add_executable(console_jog_test console_jog_test.cpp)
-target_link_libraries(console_jog_test PRIVATE m3_console Qt6::Test GTest::gtest m3_warnings)
+target_link_libraries(console_jog_test PRIVATE m3_qt_gtest_main m3_console Qt6::Test GTest::gtest m3_warnings)
 target_compile_definitions(console_jog_test PRIVATE M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(console_jog_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS ui TIMEOUT 180 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -562,12 +562,3 @@ TEST_F(ConsoleJog, StopWhileHeldEndsTheJogAndLeavesCommissioningMode) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    // Offscreen unless a test run chose a platform (the test discovery runs without ctest's
-    // environment).
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

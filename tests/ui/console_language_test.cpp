@@ -64,10 +64,3 @@ TEST(ConsoleLanguage, EnglishAndSimplifiedChinese) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

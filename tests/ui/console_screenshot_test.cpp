@@ -66,9 +66,3 @@ TEST(ConsoleScreenshot, TheWholeWindowWithThe3DViewDrawn) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

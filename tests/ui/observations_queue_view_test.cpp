@@ -231,11 +231,3 @@ TEST_F(QueueViewScripted, ADropSendsAsManyMovesAsItTakesAndOnlyForQueuedEntries)
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    qunsetenv("DISPLAY");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

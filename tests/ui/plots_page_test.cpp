@@ -434,14 +434,3 @@ TEST_F(PlotsPageTest, MeasuredAppendAndRedrawCostOverAWholeRun) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    // Offscreen also when ctest lists the tests (gtest_discover_tests runs us without the
-    // test's environment).
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    }
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -66,11 +66,3 @@ TEST(TensionColour, GreenInRangeAmberNearTheTopRedAtTheLimits) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    qunsetenv("DISPLAY");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

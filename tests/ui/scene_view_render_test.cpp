@@ -208,9 +208,3 @@ TEST_F(SceneViewRender, ThePlantsTruthIsDrawnApartAsDashes) {
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -99,9 +99,11 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
                client.snapshot().timing.cycles > 100;
     }));
     const service::ServiceSnapshot& s = client.snapshot();
+    // No path loaded: the controller has no tension of its own (the supervisor checks the
+    // window's middle), and the page says so rather than show that number.
+    ASSERT_FALSE(s.tensionFromPlan);
     for (int i = 0; i < kCableCount; ++i)
-        EXPECT_EQ(cables->item(i, 0)->text(),
-                  QString::number(s.cableTensionN[static_cast<std::size_t>(i)], 'f', 1));
+        EXPECT_EQ(cables->item(i, 0)->text(), QStringLiteral("— (no plan)"));
     const QString periodText = period->text();
     std::printf("  loop period: %s; cable 1: %s N\n", qPrintable(periodText),
                 qPrintable(cables->item(0, 0)->text()));
@@ -238,11 +240,3 @@ TEST(StatusPage, ShowsTheFiguresInjectsAFaultAcknowledgesItsAlarmAndKeepsTheLog)
 
 }  // namespace
 }  // namespace m3::ui
-
-int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    qunsetenv("DISPLAY");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}
