@@ -7,6 +7,7 @@
 
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QSpinBox>
 #include <QLineEdit>
 #include <QTreeWidget>
 
@@ -79,7 +80,13 @@ std::int64_t addTrackOf3C48(app::Console& c, double durationS) {
     EXPECT_TRUE(waitUntil(
         [&] { return page->selectedSource() && page->selectedSource()->name == "3C 48"; }, 5.0));
     auto* duration = find<QDoubleSpinBox>(w, "duration");
+    EXPECT_NE(duration, nullptr);
     if (duration != nullptr) duration->setValue(durationS);
+    // Start 45 s from now (the form's default is 2 min): the slew and the 10 s preadjustment
+    // take about 25 s, the rest is the feed waiting on the source's path for its start.
+    auto* margin = find<QSpinBox>(w, "startMargin");
+    EXPECT_NE(margin, nullptr);
+    if (margin != nullptr) margin->setValue(45);
     qint64 added = 0;
     QString refused;
     const auto a =
