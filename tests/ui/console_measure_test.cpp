@@ -18,6 +18,8 @@
 // It asserts only what the figures need in order to mean anything.
 #include <gtest/gtest.h>
 
+#include "ui/console/Theme.hpp"
+
 #include <QEventLoop>
 #include <QMetaEnum>
 #include <QThread>
@@ -525,6 +527,7 @@ TEST(ConsoleMeasure, ObservingAt330HzWithTheConsoleAndWithout) {
 
 int main(int argc, char** argv) {
     m3::ui::TimedApplication app(argc, argv);
+    m3::ui::applyTheme(app, m3::ui::Theme::Dark);  // as m3-console starts
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

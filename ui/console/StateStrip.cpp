@@ -58,6 +58,13 @@ QPushButton* makeButton(QWidget* parent, const char* objectName) {
 
 StateStrip::StateStrip(MachineClient& client, QWidget* parent) : QWidget(parent), client_(client) {
     setObjectName(QStringLiteral("stateStrip"));
+    // The lit stage stands out under any theme (or none): the application's theme may restyle
+    // these, never remove them.
+    setStyleSheet(QStringLiteral(
+        "QLabel[lit=\"false\"] { border:1px solid palette(mid); border-radius:4px; padding:6px; }"
+        "QLabel[lit=\"true\"] { background:#2e9b50; color:white; border:1px solid #1f7a3c;"
+        " border-radius:4px; padding:6px; font-weight:bold; }"
+        "QLabel[alarm=\"true\"] { background:#b01818; color:white; border:1px solid #ff5050; }"));
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
     auto* row = new QHBoxLayout;

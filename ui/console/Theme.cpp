@@ -19,7 +19,6 @@ QString themeName(Theme theme) {
 void applyTheme(QApplication& app, Theme theme) {
     app.setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
     QPalette p;
-    QString lit, stage;
     if (theme == Theme::Dark) {
         const QColor window(0x1e, 0x21, 0x26), base(0x16, 0x18, 0x1c), text(0xd0, 0xd4, 0xda);
         p.setColor(QPalette::Window, window);
@@ -37,22 +36,13 @@ void applyTheme(QApplication& app, Theme theme) {
         p.setColor(QPalette::Disabled, QPalette::ButtonText, text.darker(200));
         p.setColor(QPalette::Disabled, QPalette::WindowText, text.darker(200));
         p.setColor(QPalette::Disabled, QPalette::Text, text.darker(200));
-        stage = QStringLiteral("background:#262a30; color:#7c838c; border:1px solid #3a3f47;");
-        lit = QStringLiteral("background:#1f6f3a; color:#e8f5ea; border:1px solid #39a85e;");
     } else {
         p = app.style()->standardPalette();
-        stage = QStringLiteral("background:#eceff2; color:#6a7078; border:1px solid #c5cad0;");
-        lit = QStringLiteral("background:#2e9b50; color:white; border:1px solid #1f7a3c;");
     }
     app.setPalette(p);
     app.setProperty("m3Theme", themeName(theme));
-    app.setStyleSheet(QStringLiteral("QLabel[lit=\"false\"] { %1 border-radius:4px; padding:6px; }"
-                                     "QLabel[lit=\"true\"] { %2 border-radius:4px; padding:6px;"
-                                     " font-weight:bold; }"
-                                     "QLabel[alarm=\"true\"] { background:#b01818; color:white;"
-                                     " border:1px solid #ff5050; }"
-                                     "QLabel#stateReason { color:#e0a000; }")
-                          .arg(stage, lit));
+    // The machine's chain styles its own stages (StateStrip), under either theme.
+    app.setStyleSheet(QStringLiteral("QLabel#stateReason { color:#e0a000; }"));
 }
 
 }  // namespace m3::ui
