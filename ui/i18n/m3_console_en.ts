@@ -53,27 +53,27 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>peak</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>median</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>99th percentile</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>largest</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>no such cycle</source>
         <translation type="unfinished"></translation>
     </message>
@@ -83,7 +83,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Cabin position error %1, %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -98,17 +98,17 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Planner time per step, %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Controller cycle time, %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Tracking cycles</source>
         <translation type="unfinished"></translation>
     </message>
@@ -118,37 +118,37 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Cabin error peak to peak, first 20 s (worst axis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Feed error peak, first 20 s (worst axis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Feed error peak, after 20 s (worst axis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Judge-and-wait pauses</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Judge-and-wait pauses, total</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Alarms</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Largest step of the desired feed</source>
         <translation type="unfinished"></translation>
     </message>
@@ -158,22 +158,22 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Tracker against encoders, largest change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Real-time cycles timed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Real-time period, median</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Real-time overruns</source>
         <translation type="unfinished"></translation>
     </message>
@@ -183,12 +183,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Real-time jitter, largest</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>unavailable</source>
         <translation type="unfinished"></translation>
     </message>
@@ -208,23 +208,56 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>tracking after the first 20 s, %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>first 20 s from the start, preadjustment included, %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>the whole run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+2"/>
         <source>real-time control cycles</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>SceneView</name>
+    <message>
+        <location filename="../scene/SceneView.cpp" line="+31"/>
+        <source>OpenGL disabled by M3_SCENE_NO_OPENGL</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no OpenGL context on the &quot;%1&quot; display platform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no OpenGL surface on the &quot;%1&quot; display platform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the OpenGL context cannot be made current on &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>3D view unavailable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The console works without it; the figures below and the other panels show the machine.&lt;br&gt;&lt;br&gt;cabin  x %2  y %3  z %4 m&lt;br&gt;feed  x %5  y %6  z %7 m</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -329,12 +362,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Enter commissioning mode (hold)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Jogs move single axes by hand. Only when homed and no observation runs. Press and hold to confirm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -429,23 +462,24 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+26"/>
-        <location line="+161"/>
+        <location line="+29"/>
+        <location line="+172"/>
         <source>released</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-155"/>
+        <location line="-166"/>
         <source>Jog reason</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <location line="+44"/>
         <source>jog renew</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-40"/>
         <source>Commissioning mode needs the machine homed (it is %1)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -475,7 +509,8 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-35"/>
+        <location line="+41"/>
         <location line="+3"/>
         <source>focus lost</source>
         <translation type="unfinished"></translation>
@@ -486,7 +521,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+41"/>
         <source>%1 minus</source>
         <translation type="unfinished"></translation>
     </message>
@@ -516,7 +551,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -541,7 +576,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>jog %1 %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -551,7 +586,8 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-89"/>
+        <location line="+96"/>
         <source>jog stop</source>
         <translation type="unfinished"></translation>
     </message>
@@ -561,12 +597,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>the machine left Homed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>alarm: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -595,7 +631,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::MainWindow</name>
     <message>
-        <location filename="../console/MainWindow.cpp" line="+24"/>
+        <location filename="../console/MainWindow.cpp" line="+25"/>
         <source>M3 feed support — %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -620,17 +656,17 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+22"/>
         <source>%1 (Alt+%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+35"/>
         <source>all devices simulated; simulated UTC %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>%1 %2: accepted</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1179,7 +1215,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1189,7 +1225,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+62"/>
         <source>Cabin (tracker)  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2027,7 +2063,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
         <location line="+2"/>
         <source>Theme</source>
         <translation type="unfinished"></translation>
@@ -2067,12 +2103,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::SimulationBanner</name>
     <message>
-        <location filename="../console/SimulationBanner.cpp" line="+10"/>
+        <location filename="../console/SimulationBanner.cpp" line="+11"/>
         <source>Simulation mode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>SIMULATION — %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2090,12 +2126,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>UTC —  LST —</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>UTC %1   LST %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2103,7 +2139,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::StateStrip</name>
     <message>
-        <location filename="../console/StateStrip.cpp" line="+100"/>
+        <location filename="../console/StateStrip.cpp" line="+109"/>
         <source>reset</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2208,7 +2244,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Home the winches and legs: the machine moves. Press and hold to confirm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2469,7 +2505,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+4"/>
-        <location line="+314"/>
+        <location line="+318"/>
         <location line="+28"/>
         <location line="+5"/>
         <location line="+19"/>
@@ -2477,7 +2513,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-362"/>
+        <location line="-366"/>
         <source>State</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2832,12 +2868,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+2"/>
-        <location line="+294"/>
+        <location line="+298"/>
         <source>all</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-292"/>
+        <location line="-296"/>
         <source>Fault channel</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2865,12 +2901,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+2"/>
-        <location line="+292"/>
+        <location line="+296"/>
         <source>until cleared</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="-291"/>
+        <location line="-295"/>
         <source>Fault duration</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3135,6 +3171,11 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+11"/>
+        <source>— (no plan)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>on</source>
         <translation type="unfinished"></translation>
     </message>

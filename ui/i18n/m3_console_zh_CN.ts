@@ -54,27 +54,27 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>rms</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>peak</source>
         <translation>峰值</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>median</source>
         <translation>中位数</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>99th percentile</source>
         <translation>99 百分位</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>largest</source>
         <translation>最大值</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+6" />
         <source>no such cycle</source>
         <translation>无此周期</translation>
     </message>
@@ -84,7 +84,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>%1–%2 s</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+15" />
         <source>Cabin position error %1, %2</source>
         <translation>馈源舱位置误差 %1，%2</translation>
     </message>
@@ -99,17 +99,17 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>馈源姿态误差，%1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Planner time per step, %1</source>
         <translation>规划器单步耗时，%1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Controller cycle time, %1</source>
         <translation>控制器周期耗时，%1</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>Tracking cycles</source>
         <translation>跟踪周期数</translation>
     </message>
@@ -119,37 +119,37 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>馈源处对馈源舱误差的缩减（X、Y 取较差者）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Cabin error peak to peak, first 20 s (worst axis)</source>
         <translation>馈源舱误差峰峰值，前 20 s（最差轴）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Feed error peak, first 20 s (worst axis)</source>
         <translation>馈源误差峰值，前 20 s（最差轴）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Feed error peak, after 20 s (worst axis)</source>
         <translation>馈源误差峰值，20 s 后（最差轴）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>Judge-and-wait pauses</source>
         <translation>判断等待次数</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Judge-and-wait pauses, total</source>
         <translation>判断等待总时长</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Alarms</source>
         <translation>告警</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Largest step of the desired feed</source>
         <translation>期望馈源位置的最大步长</translation>
     </message>
@@ -159,22 +159,22 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>跟踪仪与编码器对比，最大偏差</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>Tracker against encoders, largest change</source>
         <translation>跟踪仪与编码器对比，最大变化</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>Real-time cycles timed</source>
         <translation>已计时的实时周期数</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Real-time period, median</source>
         <translation>实时周期，中位数</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Real-time overruns</source>
         <translation>实时超时次数</translation>
     </message>
@@ -184,12 +184,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>实时抖动，99 百分位</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Real-time jitter, largest</source>
         <translation>实时抖动，最大值</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+16" />
         <source>unavailable</source>
         <translation>不可用</translation>
     </message>
@@ -209,17 +209,17 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>开始后 20 s 内的跟踪，%1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
         <source>tracking after the first 20 s, %1</source>
         <translation>前 20 s 之后的跟踪，%1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
         <source>first 20 s from the start, preadjustment included, %1</source>
         <translation>开始后前 20 s（含预调整），%1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
         <source>the whole run</source>
         <translation>整个运行</translation>
     </message>
@@ -227,6 +227,39 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <location line="+2" />
         <source>real-time control cycles</source>
         <translation>实时控制周期</translation>
+    </message>
+</context>
+<context>
+    <name>SceneView</name>
+    <message>
+        <location filename="../scene/SceneView.cpp" line="+31" />
+        <source>OpenGL disabled by M3_SCENE_NO_OPENGL</source>
+        <translation>OpenGL 已被 M3_SCENE_NO_OPENGL 禁用</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>no OpenGL context on the "%1" display platform</source>
+        <translation>“%1”显示平台上没有 OpenGL 上下文</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>no OpenGL surface on the "%1" display platform</source>
+        <translation>“%1”显示平台上没有 OpenGL 绘制表面</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the OpenGL context cannot be made current on "%1"</source>
+        <translation>无法在“%1”上激活 OpenGL 上下文</translation>
+    </message>
+    <message>
+        <location line="+24" />
+        <source>3D view unavailable</source>
+        <translation>三维视图不可用</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;The console works without it; the figures below and the other panels show the machine.&lt;br&gt;&lt;br&gt;cabin  x %2  y %3  z %4 m&lt;br&gt;feed  x %5  y %6  z %7 m</source>
+        <translation>&lt;b&gt;三维视图不可用&lt;/b&gt;&lt;br&gt;%1&lt;br&gt;&lt;br&gt;控制台无需三维视图也可工作；下方的数据和其他面板显示设备状态。&lt;br&gt;&lt;br&gt;馈源舱  x %2  y %3  z %4 m&lt;br&gt;馈源  x %5  y %6  z %7 m</translation>
     </message>
 </context>
 <context>
@@ -330,12 +363,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>平台 %1</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+16" />
         <source>Enter commissioning mode (hold)</source>
         <translation>进入调试模式（长按）</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+4" />
         <source>Jogs move single axes by hand. Only when homed and no observation runs. Press and hold to confirm</source>
         <translation>点动可手动移动单轴。仅在已回零且无观测运行时可用。长按以确认</translation>
     </message>
@@ -430,23 +463,24 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>实际值</translation>
     </message>
     <message>
-        <location line="+26" />
-        <location line="+161" />
+        <location line="+29" />
+        <location line="+172" />
         <source>released</source>
         <translation>已松开</translation>
     </message>
     <message>
-        <location line="-155" />
+        <location line="-166" />
         <source>Jog reason</source>
         <translation>点动原因</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+8" />
+        <location line="+44" />
         <source>jog renew</source>
         <translation>点动续期</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="-40" />
         <source>Commissioning mode needs the machine homed (it is %1)</source>
         <translation>调试模式要求设备已回零（当前为 %1）</translation>
     </message>
@@ -476,7 +510,8 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>模式已更改</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="-35" />
+        <location line="+41" />
         <location line="+3" />
         <source>focus lost</source>
         <translation>失去焦点</translation>
@@ -487,7 +522,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>点动</translation>
     </message>
     <message>
-        <location line="+28" />
+        <location line="+41" />
         <source>%1 minus</source>
         <translation>%1 负向</translation>
     </message>
@@ -517,7 +552,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>%1 实际值</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+4" />
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
@@ -542,7 +577,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>运行模式：点动已锁定</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+15" />
         <source>jog %1 %2</source>
         <translation>点动 %1 %2</translation>
     </message>
@@ -552,7 +587,8 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>点动 %1 步进 %2 mm</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="-89" />
+        <location line="+96" />
         <source>jog stop</source>
         <translation>点动停止</translation>
     </message>
@@ -562,12 +598,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>已离开页面</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
         <source>the machine left Homed: %1</source>
         <translation>设备已离开回零状态：%1</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+2" />
         <source>alarm: %1</source>
         <translation>告警：%1</translation>
     </message>
@@ -596,7 +632,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::MainWindow</name>
     <message>
-        <location filename="../console/MainWindow.cpp" line="+24" />
+        <location filename="../console/MainWindow.cpp" line="+25" />
         <source>M3 feed support — %1</source>
         <translation>M3 馈源支撑 — %1</translation>
     </message>
@@ -621,17 +657,17 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>仿真设备</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+22" />
         <source>%1 (Alt+%2)</source>
         <translation>%1（Alt+%2）</translation>
     </message>
     <message>
-        <location line="+28" />
+        <location line="+35" />
         <source>all devices simulated; simulated UTC %1</source>
         <translation>全部设备为仿真；仿真 UTC %1</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+8" />
         <source>%1 %2: accepted</source>
         <translation>%1 %2：已接受</translation>
     </message>
@@ -1180,7 +1216,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>相机：%1</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Camera preset %1 (%2). Right-drag orbits, left-drag pans, the wheel zooms</source>
         <translation>相机视角 %1（%2）。右键拖动旋转，左键拖动平移，滚轮缩放</translation>
     </message>
@@ -1190,7 +1226,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>馈源舱与馈源读数</translation>
     </message>
     <message>
-        <location line="+58" />
+        <location line="+62" />
         <source>Cabin (tracker)  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °</source>
         <translation>馈源舱（跟踪仪）  x %1  y %2  z %3 m   ψ %4  φ %5  θ %6 °</translation>
     </message>
@@ -2028,7 +2064,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>浅色</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+3" />
         <location line="+2" />
         <source>Theme</source>
         <translation>主题</translation>
@@ -2068,12 +2104,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::SimulationBanner</name>
     <message>
-        <location filename="../console/SimulationBanner.cpp" line="+10" />
+        <location filename="../console/SimulationBanner.cpp" line="+11" />
         <source>Simulation mode</source>
         <translation>仿真模式</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+8" />
         <source>SIMULATION — %1</source>
         <translation>仿真 — %1</translation>
     </message>
@@ -2091,12 +2127,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>设备时钟：演练时为仿真 UTC</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+15" />
         <source>UTC —  LST —</source>
         <translation>UTC —  恒星时 —</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
         <source>UTC %1   LST %2</source>
         <translation>UTC %1   恒星时 %2</translation>
     </message>
@@ -2104,7 +2140,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
 <context>
     <name>m3::ui::StateStrip</name>
     <message>
-        <location filename="../console/StateStrip.cpp" line="+100" />
+        <location filename="../console/StateStrip.cpp" line="+109" />
         <source>reset</source>
         <translation>复位</translation>
     </message>
@@ -2209,7 +2245,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>回零（长按）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Home the winches and legs: the machine moves. Press and hold to confirm</source>
         <translation>卷扬机和支腿回零：设备将运动。长按以确认</translation>
     </message>
@@ -2470,7 +2506,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+4" />
-        <location line="+314" />
+        <location line="+318" />
         <location line="+28" />
         <location line="+5" />
         <location line="+19" />
@@ -2478,7 +2514,7 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
         <translation>–</translation>
     </message>
     <message>
-        <location line="-362" />
+        <location line="-366" />
         <source>State</source>
         <translation>状态</translation>
     </message>
@@ -2833,12 +2869,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+2" />
-        <location line="+294" />
+        <location line="+298" />
         <source>all</source>
         <translation>全部</translation>
     </message>
     <message>
-        <location line="-292" />
+        <location line="-296" />
         <source>Fault channel</source>
         <translation>故障通道</translation>
     </message>
@@ -2866,12 +2902,12 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+2" />
-        <location line="+292" />
+        <location line="+296" />
         <source>until cleared</source>
         <translation>直至清除</translation>
     </message>
     <message>
-        <location line="-291" />
+        <location line="-295" />
         <source>Fault duration</source>
         <translation>故障持续时间</translation>
     </message>
@@ -3136,6 +3172,11 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     </message>
     <message>
         <location line="+11" />
+        <source>— (no plan)</source>
+        <translation>—（无规划）</translation>
+    </message>
+    <message>
+        <location line="+4" />
         <source>on</source>
         <translation>开</translation>
     </message>

@@ -1,5 +1,6 @@
 #include "ui/scene/SceneView.hpp"
 
+#include <QCoreApplication>
 #include <QGuiApplication>
 #include <QLabel>
 #include <QOffscreenSurface>
@@ -27,22 +28,22 @@ bool openGlAvailable(QString* reason) {
         return false;
     };
     if (qEnvironmentVariableIntValue("M3_SCENE_NO_OPENGL") != 0)
-        return fail(QStringLiteral("OpenGL disabled by M3_SCENE_NO_OPENGL"));
+        return fail(QCoreApplication::translate("SceneView", "OpenGL disabled by M3_SCENE_NO_OPENGL"));
     if (!QGuiApplication::instance()) return fail(QStringLiteral("no QGuiApplication"));
     const QString platform = QGuiApplication::platformName();
     QOpenGLContext context;
     if (!context.create())
         return fail(
-            QStringLiteral("no OpenGL context on the \"%1\" display platform").arg(platform));
+            QCoreApplication::translate("SceneView", "no OpenGL context on the \"%1\" display platform").arg(platform));
     QOffscreenSurface surface;
     surface.setFormat(context.format());
     surface.create();
     if (!surface.isValid())
         return fail(
-            QStringLiteral("no OpenGL surface on the \"%1\" display platform").arg(platform));
+            QCoreApplication::translate("SceneView", "no OpenGL surface on the \"%1\" display platform").arg(platform));
     if (!context.makeCurrent(&surface))
         return fail(
-            QStringLiteral("the OpenGL context cannot be made current on \"%1\"").arg(platform));
+            QCoreApplication::translate("SceneView", "the OpenGL context cannot be made current on \"%1\"").arg(platform));
     context.doneCurrent();
     if (reason) reason->clear();
     return true;
@@ -66,7 +67,7 @@ FallbackSceneView::FallbackSceneView(QString reason, QWidget* parent)
     label_->setStyleSheet(QStringLiteral(
         "QLabel { background: #10151c; color: #d8dee9; border: 1px solid #3b4252; padding: 24px; "
         "font-size: 14px; }"));
-    label_->setAccessibleName(QStringLiteral("3D view unavailable"));
+    label_->setAccessibleName(QCoreApplication::translate("SceneView", "3D view unavailable"));
     show(SceneState{});
 }
 
@@ -78,10 +79,11 @@ void FallbackSceneView::show(const SceneState& state) {
     const Vec3 c = state.cabin.translation();
     const Vec3& f = state.feedPositionM;
     label_->setText(
-        QStringLiteral("<b>3D view unavailable</b><br>%1<br><br>"
-                       "The console works without it; the figures below and the other panels "
-                       "show the machine.<br><br>"
-                       "cabin  x %2  y %3  z %4 m<br>feed  x %5  y %6  z %7 m")
+        QCoreApplication::translate("SceneView",
+                                    "<b>3D view unavailable</b><br>%1<br><br>"
+                                    "The console works without it; the figures below and the "
+                                    "other panels show the machine.<br><br>"
+                                    "cabin  x %2  y %3  z %4 m<br>feed  x %5  y %6  z %7 m")
             .arg(reason_.toHtmlEscaped())
             .arg(c.x(), 0, 'f', 3)
             .arg(c.y(), 0, 'f', 3)
