@@ -12,6 +12,7 @@
 #include "core/sky/UtcTime.hpp"
 #include "tests/core/ObservationFixtures.hpp"
 #include "tests/core/ScratchFiles.hpp"
+#include "tests/integration/MachineServiceWaits.hpp"
 #include "tests/integration/SessionFixture.hpp"
 
 namespace m3 {
@@ -22,22 +23,9 @@ const auto* const kScratch =
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
-
-template <typename Pred>
-bool waitFor(app::MachineService& service, double timeoutS, Pred pred,
-             app::ServiceSnapshot* last = nullptr) {
-    const auto t0 = Clock::now();
-    app::ServiceSnapshot s;
-    while (std::chrono::duration<double>(Clock::now() - t0).count() < timeoutS) {
-        if (service.latest(s) && pred(s)) {
-            if (last) *last = s;
-            return true;
-        }
-        std::this_thread::sleep_for(5ms);
-    }
-    if (last) *last = s;
-    return false;
-}
+using test::latest;
+using test::waitFor;
+using test::wallSince;
 
 TEST(JogService, PressRenewSilenceStepAndRefusalThroughTheService) {
     app::MachineServiceOptions options;

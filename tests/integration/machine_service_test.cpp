@@ -13,6 +13,7 @@
 #include "core/sky/UtcTime.hpp"
 #include "tests/core/ObservationFixtures.hpp"
 #include "tests/core/ScratchFiles.hpp"
+#include "tests/integration/MachineServiceWaits.hpp"
 #include "tests/integration/SessionFixture.hpp"
 
 namespace m3 {
@@ -23,6 +24,9 @@ const auto* const kScratch =
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+using test::latest;
+using test::waitFor;
+using test::wallSince;
 
 const Config& fieldModel() {
     return test::shippedFiftyMetreModel();
@@ -35,10 +39,6 @@ double nightStart() {
     return t;
 }
 
-double wallSince(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 std::unique_ptr<app::MachineService> makeService(const std::string& name,
                                                  int realTimePriority = 20) {
     app::MachineServiceOptions options;
@@ -48,29 +48,6 @@ std::unique_ptr<app::MachineService> makeService(const std::string& name,
     options.queuePath = (test::ScratchFiles::freshDir(name) / "queue.sqlite").string();
     return std::make_unique<app::MachineService>(
         fieldModel(), sim::loadSimSettings(test::defaultConfigPath()), options);
-}
-
-app::ServiceSnapshot latest(app::MachineService& service) {
-    app::ServiceSnapshot s;
-    EXPECT_TRUE(service.latest(s));
-    return s;
-}
-
-/// Polls the snapshot until pred holds (true) or timeoutS of wall time pass (false).
-template <typename Pred>
-bool waitFor(app::MachineService& service, double timeoutS, Pred pred,
-             app::ServiceSnapshot* last = nullptr) {
-    const auto t0 = Clock::now();
-    app::ServiceSnapshot s;
-    while (wallSince(t0) < timeoutS) {
-        if (service.latest(s) && pred(s)) {
-            if (last) *last = s;
-            return true;
-        }
-        std::this_thread::sleep_for(5ms);
-    }
-    if (last) *last = s;
-    return false;
 }
 
 TEST(MachineService, PublishesSnapshotsAtUpTo30HzAndRunsTheWorldInRealTime) {

@@ -7,8 +7,8 @@
 
 #include <QDoubleSpinBox>
 #include <QLabel>
-#include <QSpinBox>
 #include <QLineEdit>
+#include <QSpinBox>
 #include <QTreeWidget>
 
 #include "tests/ui/ConsoleTestSupport.hpp"

@@ -28,22 +28,26 @@ bool openGlAvailable(QString* reason) {
         return false;
     };
     if (qEnvironmentVariableIntValue("M3_SCENE_NO_OPENGL") != 0)
-        return fail(QCoreApplication::translate("SceneView", "OpenGL disabled by M3_SCENE_NO_OPENGL"));
+        return fail(
+            QCoreApplication::translate("SceneView", "OpenGL disabled by M3_SCENE_NO_OPENGL"));
     if (!QGuiApplication::instance()) return fail(QStringLiteral("no QGuiApplication"));
     const QString platform = QGuiApplication::platformName();
     QOpenGLContext context;
     if (!context.create())
-        return fail(
-            QCoreApplication::translate("SceneView", "no OpenGL context on the \"%1\" display platform").arg(platform));
+        return fail(QCoreApplication::translate("SceneView",
+                                                "no OpenGL context on the \"%1\" display platform")
+                        .arg(platform));
     QOffscreenSurface surface;
     surface.setFormat(context.format());
     surface.create();
     if (!surface.isValid())
-        return fail(
-            QCoreApplication::translate("SceneView", "no OpenGL surface on the \"%1\" display platform").arg(platform));
+        return fail(QCoreApplication::translate("SceneView",
+                                                "no OpenGL surface on the \"%1\" display platform")
+                        .arg(platform));
     if (!context.makeCurrent(&surface))
-        return fail(
-            QCoreApplication::translate("SceneView", "the OpenGL context cannot be made current on \"%1\"").arg(platform));
+        return fail(QCoreApplication::translate(
+                        "SceneView", "the OpenGL context cannot be made current on \"%1\"")
+                        .arg(platform));
     context.doneCurrent();
     if (reason) reason->clear();
     return true;
