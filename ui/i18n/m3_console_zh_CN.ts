@@ -3313,8 +3313,8 @@ Keys: F1 e-stop from anywhere; Ctrl+R reset; Ctrl+E enable; Ctrl+D disable; Ctrl
     <message numerus="yes">
         <location line="+15" />
         <source>%n unacknowledged</source>
-        <translation type="unfinished">
-            <numerusform />
+        <translation>
+            <numerusform>%n 条未确认</numerusform>
         </translation>
     </message>
     <message>

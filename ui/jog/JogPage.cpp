@@ -374,8 +374,8 @@ void JogPage::showReadout(const service::ServiceSnapshot& s) {
         if (j.haveReadout && j.kind == kind_) {
             c = millimetres(j.commanded[i]);
             a = millimetres(j.actual[i]);
-        } else if (kind_ == JogKind::Leg) {
-            c = millimetres(s.legTargetsM[i]);
+        } else if (kind_ == JogKind::Leg && s.legTargetsM.cwiseAbs().maxCoeff() > 0.0) {
+            c = millimetres(s.legTargetsM[i]);  // zero: nothing commanded yet (before homing)
         }
         if (commanded_[i]->text() != c) commanded_[i]->setText(c);
         if (actual_[i]->text() != a) actual_[i]->setText(a);
