@@ -125,6 +125,18 @@ struct ObservingConfig {
     double checkSpacingM = 0.05;     ///< spacing of the workspace check along a feed path
 };
 
+/// How the platform cancels the cabin's motion (core/runtime/CabinEstimator, Controller's
+/// compensatedCabin, where the analysis is). Defaults: the 50 m model.
+struct CompensationConfig {
+    /// Closed-loop pole frequency of the tracker filter: noise against lag.
+    double estimatorBandwidthHz = 5.0;
+    /// Corner of the second-order low-pass on the cabin's deviation from its plan: the
+    /// compensation's bandwidth, bounded by the platform's reaction on the cabin; 0: none.
+    double deviationFilterHz = 0.5;
+    /// The cabin is predicted this far beyond now: the legs' response delay.
+    double predictionLeadS = 0.0074;
+};
+
 struct PlannerConfig {
     double thetaMinDeg = -30.0;  ///< bracket the theta search never leaves
     double thetaMaxDeg = 30.0;
@@ -253,6 +265,7 @@ struct Config {
     SkyConfig sky;
     ObservingConfig observing;
     JogConfig jog;
+    CompensationConfig compensation;
 
     double cableWeightNPerM() const { return cable.massPerLengthKgPerM * gravityMPerS2; }
     /// Everything the cables carry: cabin plus the whole Stewart platform at home.

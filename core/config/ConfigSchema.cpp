@@ -313,6 +313,19 @@ std::vector<SectionSpec> buildSchema() {
          false,
          [](Config& c) { c.sky.weatherGiven = true; },
          [](const Config& c) { return c.sky.weatherGiven; }},
+        // The compensation's filter and prediction (core/runtime/CabinEstimator.hpp).
+        {"compensation",
+         {
+             // Below 0.1 Hz the cabin's slowest modes pass uncompensated; above a third of the
+             // 330 Hz tracker rate the filter has too few samples per time constant.
+             {"estimator_bandwidth_hz", M3_NUMBER(compensation.estimatorBandwidthHz),
+              closed(0.1, 100.0), P::Optional},
+             {"deviation_filter_hz", M3_NUMBER(compensation.deviationFilterHz), closed(0.0, 100.0),
+              P::Optional},
+             // Up to the estimator's horizon (50 ms): beyond it predictions are held.
+             {"prediction_lead_s", M3_NUMBER(compensation.predictionLeadS), closed(0.0, 0.05),
+              P::Optional},
+         }},
         {"observing",
          {
              {"slew_speed_m_per_s", M3_NUMBER(observing.slewSpeedMPerS), positiveUpTo(10.0),

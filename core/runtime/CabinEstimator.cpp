@@ -30,6 +30,7 @@ double maxAbs(const Vec3& v) {
 
 CabinEstimatorSettings CabinEstimatorSettings::fromConfig(const Config& config) {
     CabinEstimatorSettings s;
+    s.bandwidthHz = config.compensation.estimatorBandwidthHz;
     s.positionSigmaM = config.tracker.positionAccuracyM;
     s.orientationSigmaRad = degToRad(config.tracker.orientationAccuracyArcsec / 3600.0);
     s.staleAgeS = config.devices.poseTracker.watchdogS;

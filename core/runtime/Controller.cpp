@@ -61,6 +61,7 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
       monitor_(DeviceMonitorSettings::fromConfig(config, supervisor_.limits())),
       consistency_(supervisor_.limits()),
       quantisers_(makeQuantisers(cableUnits_)),
+      deviation_(config.compensation.deviationFilterHz),
       jogLimits_(config, supervisor_.limits().legCommandMarginM) {
     baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
     // A continuous cabin jog's way: a point every cabin_check_spacing_m over its range, and
@@ -230,7 +231,7 @@ CommandResult Controller::loadPath(std::shared_ptr<const FeedPath> path,
     plannedThrough_ = -1;
     planFailed_ = false;
     outerCorrectionM_.fill(0.0);
-    deviationSeeded_ = false;
+    deviation_.reset();
     commandedCoarse_ = 0;
     orderedToProgress_ = 0.0;
     owedPulses_.fill(0);
@@ -504,9 +505,10 @@ bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool
         // Outer loop: the lengths that would take the cabin from where the tracker sees it (its
         // low-passed deviation from the plan) back to the plan, approached at the loop's gain.
         stepCorrectionM_.fill(0.0);
-        if (options_.outerLoop && deviationSeeded_) {
+        if (options_.outerLoop && deviation_.seeded()) {
             const double stepS = sync_->motionTimeAt(plan_->fineIndexOfCoarse(step + 1)) - fromS;
-            const Eigen::Matrix<double, kCableCount, 1> wanted = -(to->lengthJacobian * deviation_);
+            const Eigen::Matrix<double, kCableCount, 1> wanted =
+                -(to->lengthJacobian * deviation_.value());
             for (int i = 0; i < kCableCount; ++i) {
                 const double correction =
                     options_.outerLoopGainPerS * stepS * (wanted[i] - outerCorrectionM_[i]);
@@ -539,17 +541,7 @@ bool Controller::commandWinchPart(int step, double fineFrom, double fineTo, bool
     return true;
 }
 
-// Why the deviation filter. The platform's moving mass m (the feed platform and the legs'
-// moving halves) rides on the cabin; compensating the cabin's motion x_c moves it by -H x_c
-// relative to the cabin, and the cabin feels -m s^2 (1 - H) x_c. A tracking filter (the
-// estimator: H -> 1 slowly, H ~ 3 w_b / s fast) puts -m H s^2 in phase with the cabin's
-// velocity with the wrong sign: a negative damping of about 3 m w_b on every cabin mode. On
-// the simulated 50 m model (m about 19 kg, modal damping of the slowest modes about 50 N s/m)
-// that undamped the cabin at any estimator bandwidth above about 0.3 Hz. The planned cabin
-// pose is known, so the compensation follows the plan exactly (feed-forward) and only the
-// measured deviation from it passes a second-order low-pass, whose H ~ (w_f / s)^2 roll-off
-// leaves the modes their damping; the deviation (model and calibration errors, wind) changes
-// slowly, so the low-pass costs little accuracy. The vibration it leaves is micrometres.
+// The compensation's bandwidth and why it is bounded: DeviationFilter.cpp.
 Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
     const Vec6& planned = snapshot_.cabinTarget;  // this cycle's, after judge-and-wait
     if (!plan_ || planned == Vec6::Zero()) return estimate;
@@ -557,19 +549,10 @@ Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
     Vec6 measured;
     measured << estimate.translation() - plan.translation(),
         rotationVector(estimate.linear() * plan.linear().transpose());
-    if (!deviationSeeded_ || !measured.allFinite()) {
-        deviation_ = measured;
-        deviationRate_.setZero();
-        deviationSeeded_ = measured.allFinite();
-    } else if (dtS > 0.0) {
-        const double w = 2.0 * kPi * options_.deviationFilterHz;
-        // Semi-implicit Euler of x'' = w^2 (u - x) - 2 w x' (stable for w dt < 2).
-        deviationRate_ += dtS * (w * w * (measured - deviation_) - 2.0 * w * deviationRate_);
-        deviation_ += dtS * deviationRate_;
-    }
+    const Vec6& deviation = deviation_.update(measured, dtS);
     Transform out = Transform::Identity();
-    out.translation() = plan.translation() + deviation_.head<3>();
-    const Vec3 r = deviation_.tail<3>();
+    out.translation() = plan.translation() + deviation.head<3>();
+    const Vec3 r = deviation.tail<3>();
     out.linear() = (r.norm() > 0.0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix()
                                    : Mat3::Identity()) *
                    plan.linear();
@@ -578,7 +561,8 @@ Transform Controller::compensatedCabin(const Transform& estimate, double dtS) {
 
 bool Controller::computePlatformPose(const FeedTarget& feed, Vec6& poseLocal) {
     CabinPrediction prediction;
-    if (!estimator_.predict(clock_.nowS() + options_.predictionLeadS, prediction)) return false;
+    if (!estimator_.predict(clock_.nowS() + config_.compensation.predictionLeadS, prediction))
+        return false;
     prediction.pose = compensatedCabin(prediction.pose, std::max(0.0, clock_.nowS() - lastCycleS_));
     snapshot_.haveCabin = true;
     snapshot_.cabinEstimate = prediction.pose;

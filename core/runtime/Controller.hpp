@@ -27,6 +27,7 @@
 #include "core/preadjust/PreadjustProfile.hpp"
 #include "core/runtime/CabinEstimator.hpp"
 #include "core/runtime/Clock.hpp"
+#include "core/runtime/DeviationFilter.hpp"
 #include "core/runtime/DeviceMonitor.hpp"
 #include "core/runtime/JogLimits.hpp"
 #include "core/runtime/JogProfile.hpp"
@@ -50,11 +51,6 @@ struct ControllerOptions {
     double lambdaTranslation = 0.5;         ///< lambda1
     double lambdaRotation = 0.5;            ///< lambda2
     double winchArrivalToleranceM = 0.002;  ///< "arrived at N_k" per cable
-    /// Predict the cabin this far beyond now: the legs' response delay.
-    double predictionLeadS = 0.003;
-    /// Corner frequency of the low-pass on the cabin's deviation from its plan (see
-    /// compensatedCabin()): the compensation follows slower deviations, not the vibration.
-    double deviationFilterHz = 0.5;
     /// Beyond the paper (DESIGN 3.10): a slow outer loop that corrects the cable lengths from
     /// the tracker's cabin pose. Off by default, as in the paper's open-loop macro stage.
     bool outerLoop = false;
@@ -293,10 +289,8 @@ class Controller {
     double preadjustStartS_ = 0.0;
     bool preadjusting_ = false;
 
-    // Deviation filter state: translation and small rotation, and their rates.
-    Vec6 deviation_ = Vec6::Zero();
-    Vec6 deviationRate_ = Vec6::Zero();
-    bool deviationSeeded_ = false;
+    // The compensation's low-pass on the cabin's deviation from its plan.
+    DeviationFilter deviation_;
 
     // Jogs.
     JogLimits jogLimits_;

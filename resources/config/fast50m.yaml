@@ -201,6 +201,23 @@ sky:
   #     temperature_c: 15.0
   #     relative_humidity: 0.6
 
+# Optional section: how the platform cancels the cabin's motion (core/runtime/CabinEstimator.hpp,
+# DeviationFilter.cpp: the analysis). Defaults of Config.hpp.
+compensation:
+  # The tracker filter's pole frequency: at 5 Hz it follows the cabin's swing (1 % lag at 1 Hz)
+  # while its prediction's noise stays below the tracker's own (CabinEstimator.hpp).
+  estimator_bandwidth_hz: 5.0
+  # The compensation's bandwidth: the low-pass on the cabin's deviation from its plan. Bounded by
+  # the platform's reaction on the cabin: near the corner the cabin's modes lose m w_c / 2 of
+  # damping (m about 19 kg moving): 30 N s/m at 0.5 Hz, below the modes' tens of N s/m; with
+  # no filter the cabin and legs ring up at 6.7 Hz within a second (measured). Below the corner
+  # the feed keeps 2 f / f_c of a cabin motion at frequency f.
+  deviation_filter_hz: 0.5
+  # estimate: the legs' response delay, 2 zeta / w_n of a 30 Hz, zeta 0.7 position loop (the
+  # motion controller's tuning is not published); the tracker's latency is the estimator's, from
+  # the samples' time stamps.
+  prediction_lead_s: 0.0074
+
 # Optional section: the feed's slews between observations and the path check.
 observing:
   # estimate: the paper tracks at 5 mm/s; a slew four times faster stays within what the
