@@ -11,11 +11,21 @@ namespace m3::sim {
 CableSet::CableSet(const std::array<Vec3, kCableCount>& towerTopsM,
                    const std::array<Vec3, kCableCount>& anchorsM,
                    const std::array<CatenaryCable, kCableCount>& cables, double chordDampingNsPerM)
-    : towerTopsM_(towerTopsM),
+    : restTopsM_(towerTopsM),
+      towerTopsM_(towerTopsM),
       anchorsM_(anchorsM),
       cables_(cables),
       chordDampingNsPerM_(chordDampingNsPerM) {
+    for (Vec3& v : towerVelocityMPerS_) v.setZero();
     resetWarmStarts();
+}
+
+void CableSet::setTowerMotion(const std::array<Vec3, kCableCount>& offsetsM,
+                              const std::array<Vec3, kCableCount>& velocitiesMPerS) {
+    for (int i = 0; i < kCableCount; ++i) {
+        towerTopsM_[i] = restTopsM_[i] + offsetsM[i];
+        towerVelocityMPerS_[i] = velocitiesMPerS[i];
+    }
 }
 
 void CableSet::resetWarmStarts() {
@@ -43,19 +53,23 @@ void CableSet::evaluate(const Vec3& positionM, const Mat3& rotation, const Vec3&
         if (out.failed) {
             s.status = CatenaryStatus::NoConvergence;  // no warm start from it
             out.forceOnCabinN.setZero();
+            out.forceOnTowerN.setZero();
             out.tensionCabinN = out.tensionTowerN = out.chordRateMPerS = 0.0;
             out.slack = false;
             continue;
         }
-        // Chord from anchor to tower and its rate (the tower is fixed).
+        // Chord from anchor to tower and its rate.
         const Vec3 chordUnit = (towerTopsM_[i] - g.anchorGlobalM) / g.chordM;
         const Vec3 anchorVelocity = velocityMPerS + omegaRadPerS.cross(g.leverM);
-        out.chordRateMPerS = -chordUnit.dot(anchorVelocity);
+        out.chordRateMPerS = chordUnit.dot(towerVelocityMPerS_[i] - anchorVelocity);
         const double dampingN = chordDampingNsPerM_ * out.chordRateMPerS;
         out.forceOnCabinN = s.horizontalN * g.horizontalUnit + s.verticalBottomN * Vec3::UnitZ() +
                             dampingN * chordUnit;
         out.tensionCabinN = out.forceOnCabinN.norm();
         out.tensionTowerN = s.tensionTopN() + dampingN;
+        // At the upper end the cable pulls the top back towards the cabin and down.
+        out.forceOnTowerN = -s.horizontalN * g.horizontalUnit - s.verticalTopN * Vec3::UnitZ() -
+                            dampingN * chordUnit;
         out.slack = s.horizontalN < cables_[i].weightNPerM * g.spanM;
         forceN += out.forceOnCabinN;
         momentNm += g.leverM.cross(out.forceOnCabinN);

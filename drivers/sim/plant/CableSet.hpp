@@ -3,7 +3,9 @@
 // DESIGN §3.1) recomputed at every substep from the true anchor and tower-top positions and
 // the true unstretched lengths, plus a dashpot along each chord. The cable's own dynamics
 // (its transverse and axial waves, the lowest at several Hz on the 50 m model) are not
-// simulated: the cable is always in static equilibrium under its own weight and end forces.
+// simulated here: the cable is always in static equilibrium under its own weight and end
+// forces (its transverse modes ride on top of it: CableModes). The tower tops may move
+// (TowerCompliance): setTowerMotion gives their offsets from the surveyed places and velocities.
 // Each forward solve is warm-started from the same cable's previous solution, so a substep
 // costs one or two Newton iterations per cable. A cable that has no solution (over-stretched
 // beyond kCatenaryMaxStrain, no convergence, invalid geometry) exerts no force and is
@@ -20,9 +22,10 @@ namespace m3::sim {
 struct CableSample {
     Vec3 anchorGlobalM = Vec3::Zero();
     Vec3 forceOnCabinN = Vec3::Zero();  ///< catenary pull plus chord damping
+    Vec3 forceOnTowerN = Vec3::Zero();  ///< the cable's pull on its tower top, likewise
     double tensionCabinN = 0.0;         ///< |forceOnCabinN|
     double tensionTowerN = 0.0;         ///< catenary tension at the tower top plus damping
-    double chordRateMPerS = 0.0;        ///< d|t - p|/dt
+    double chordRateMPerS = 0.0;        ///< d|t - p|/dt (the tower top may move)
     double spanM = 0.0;
     double riseM = 0.0;
     bool slack = false;
@@ -46,7 +49,11 @@ class CableSet {
     const CableSample& sample(int i) const { return samples_[i]; }
     const CatenarySolution& solution(int i) const { return solutions_[i]; }
     const CatenaryCable& cable(int i) const { return cables_[i]; }
+    /// Where the tower top is now (surveyed place plus the tower's deflection).
     const Vec3& towerTopM(int i) const { return towerTopsM_[i]; }
+    /// The towers' horizontal offsets from their rest places and their velocities.
+    void setTowerMotion(const std::array<Vec3, kCableCount>& offsetsM,
+                        const std::array<Vec3, kCableCount>& velocitiesMPerS);
     const Vec3& anchorM(int i) const { return anchorsM_[i]; }
     /// Strain plus gravitational energy of the six cables in their current state (J); NaN if
     /// a cable has failed.
@@ -58,7 +65,9 @@ class CableSet {
     void resetWarmStarts();
 
   private:
+    std::array<Vec3, kCableCount> restTopsM_{};
     std::array<Vec3, kCableCount> towerTopsM_{};
+    std::array<Vec3, kCableCount> towerVelocityMPerS_{};
     std::array<Vec3, kCableCount> anchorsM_{};
     std::array<CatenaryCable, kCableCount> cables_{};
     double chordDampingNsPerM_ = 0.0;

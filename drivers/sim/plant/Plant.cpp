@@ -40,10 +40,15 @@ Plant::Plant(const PlantParameters& parameters)
       massModel_(parameters, geometry_),
       cables_(parameters.towerTopsM, parameters.anchorsM, parameters.cables,
               parameters.settings.damping.cableChordNsPerM),
+      modes_(parameters.settings.cables, parameters.cables, 2.0 * parameters.nominal.cable.radiusM,
+             parameters.nominal.gravityMPerS2, parameters.settings.wind.airDensityKgPerM3),
+      towers_(parameters.settings.towers),
       platform_(geometry_, massModel_.moving()),
+      // Frozen turbulence from a reference plane beyond the towers (their circle plus 10 %).
       wind_(parameters.settings.wind,
             kPi * 0.25 * parameters.nominal.cabin.diameterM * parameters.nominal.cabin.diameterM,
-            windSeed(parameters.seed)),
+            windSeed(parameters.seed), 0.55 * parameters.nominal.towers.circleDiameterM,
+            parameters.settings.timing.stepS),
       dt_(parameters.settings.timing.stepS),
       substeps_(parameters.settings.timing.substeps),
       angularDampingNmsPerRad_(parameters.settings.damping.angularNmsPerRad),
@@ -141,71 +146,108 @@ PlantSettleResult Plant::settle(const std::array<double, kCableCount>& lengthsAt
     moving_ = massModel_.movingInCabin(platform_.pose());
     updateMass();
     cables_.resetWarmStarts();
+    towers_ = TowerCompliance(parameters_.settings.towers);
+    modes_ = CableModes(parameters_.settings.cables, parameters_.cables,
+                        2.0 * parameters_.nominal.cable.radiusM, gravityMPerS2_,
+                        parameters_.settings.wind.airDensityKgPerM3);
+    std::array<Vec3, kCableCount> still{};
+    for (Vec3& v : still) v.setZero();
 
-    // Placement by the core's macro forward kinematics on the plant's own parameters.
-    CableRobotModel model = CableRobotModel::fromConfig(parameters_.nominal);
-    model.towerTopsM = parameters_.towerTopsM;
-    model.anchorsM = parameters_.anchorsM;
-    model.suspendedMassKg = composite_.massKg;
-    model.cogM = composite_.cogM;
-    double wSum = 0.0, eaSum = 0.0;
-    for (const CatenaryCable& c : parameters_.cables) {
-        wSum += c.weightNPerM;
-        eaSum += c.axialStiffnessN;
-    }
-    model.cable = CatenaryCable{wSum / kCableCount, eaSum / kCableCount};
-    model.gravityMPerS2 = gravityMPerS2_;
-    position_ = seedPose.head<3>();
-    rotation_ = rotationXYZ(seedPose[3], seedPose[4], seedPose[5]);
-    velocity_.setZero();
-    omega_.setZero();
-    ExternalLoad load;
-    const Vec6 windAtSeed = otherWrench(position_, rotation_, velocity_, omega_, nullptr);
-    // otherWrench holds gravity too (MacroFK adds its own): keep only the wind's share.
-    {
-        const Vec3 g(0.0, 0.0, -gravityMPerS2_);
-        const Vec3 weight = composite_.massKg * g;
-        load.forceN = windAtSeed.head<3>() - weight;
-        load.torqueNm = windAtSeed.tail<3>() - (rotation_ * composite_.cogM).cross(weight);
-    }
-    const MacroForwardKinematics macro(model);
-    const MacroFkResult fk = macro.solve(lengthsM_, seedPose, load);
-    result.macroStatus = fk.status;
-    result.macroIterations = fk.iterations;
-    if (fk.status == StaticsStatus::Ok || fk.status == StaticsStatus::NoConvergence) {
-        position_ = fk.cabinPose.head<3>();
-        rotation_ = rotationXYZ(fk.cabinPose[3], fk.cabinPose[4], fk.cabinPose[5]);
-    }
-
-    // Refinement on the plant's own model (per-cable w and EA): Newton with a central
-    // finite-difference Jacobian of the static wrench.
+    // With compliant towers: place the cabin with the towers where they are, deflect them by
+    // the cables' static forces (F / k), again, until the tops stop moving (a contraction: the
+    // towers are stiffer than the cables' axial stiffness through their sag).
+    const int maxPasses = towers_.enabled() ? 60 : 1;
+    Vec6 wrench = Vec6::Zero();
     const double weightN = composite_.massKg * gravityMPerS2_;
-    const double forceTolN = 1e-7 * weightN;
-    const double momentTolNm = 1e-7 * weightN * 1.0;
-    Vec6 wrench = staticWrench(position_, rotation_);
-    for (int it = 0; it < 12; ++it) {
-        if (wrench.allFinite() && wrench.head<3>().norm() <= forceTolN &&
-            wrench.tail<3>().norm() <= momentTolNm)
-            break;
-        if (!wrench.allFinite()) break;
-        Mat6 jacobian;
-        const double delta = 1e-6;
-        for (int j = 0; j < 6; ++j) {
-            Vec3 dp = Vec3::Zero(), dr = Vec3::Zero();
-            (j < 3 ? dp : dr)[j % 3] = delta;
-            const Vec6 plus =
-                staticWrench(position_ + dp, stewart_detail::expRotation(dr) * rotation_);
-            const Vec6 minus =
-                staticWrench(position_ - dp, stewart_detail::expRotation(-dr) * rotation_);
-            jacobian.col(j) = (plus - minus) / (2.0 * delta);
+    for (int pass = 0; pass < maxPasses; ++pass) {
+        ++result.towerPasses;
+        cables_.setTowerMotion(towers_.offsetsM(), still);
+        // Placement by the core's macro forward kinematics on the plant's own parameters.
+        CableRobotModel model = CableRobotModel::fromConfig(parameters_.nominal);
+        for (int i = 0; i < kCableCount; ++i)
+            model.towerTopsM[i] = parameters_.towerTopsM[i] + towers_.offsetsM()[i];
+        model.anchorsM = parameters_.anchorsM;
+        model.suspendedMassKg = composite_.massKg;
+        model.cogM = composite_.cogM;
+        double wSum = 0.0, eaSum = 0.0;
+        for (const CatenaryCable& c : parameters_.cables) {
+            wSum += c.weightNPerM;
+            eaSum += c.axialStiffnessN;
         }
-        const Vec6 dx = -jacobian.partialPivLu().solve(wrench);
-        if (!dx.allFinite()) break;
-        position_ += dx.head<3>();
-        rotation_ = orthonormalised(stewart_detail::expRotation(dx.tail<3>()) * rotation_);
+        model.cable = CatenaryCable{wSum / kCableCount, eaSum / kCableCount};
+        model.gravityMPerS2 = gravityMPerS2_;
+        if (pass == 0) {
+            position_ = seedPose.head<3>();
+            rotation_ = rotationXYZ(seedPose[3], seedPose[4], seedPose[5]);
+        }
+        velocity_.setZero();
+        omega_.setZero();
+        ExternalLoad load;
+        const Vec6 windAtSeed = otherWrench(position_, rotation_, velocity_, omega_, nullptr);
+        // otherWrench holds gravity too (MacroFK adds its own): keep only the wind's share.
+        {
+            const Vec3 g(0.0, 0.0, -gravityMPerS2_);
+            const Vec3 weight = composite_.massKg * g;
+            load.forceN = windAtSeed.head<3>() - weight;
+            load.torqueNm = windAtSeed.tail<3>() - (rotation_ * composite_.cogM).cross(weight);
+        }
+        const MacroForwardKinematics macro(model);
+        const MacroFkResult fk =
+            macro.solve(lengthsM_, pass == 0 ? seedPose : cabinPoseVector(), load);
+        result.macroStatus = fk.status;
+        result.macroIterations = fk.iterations;
+        if (fk.status == StaticsStatus::Ok || fk.status == StaticsStatus::NoConvergence) {
+            position_ = fk.cabinPose.head<3>();
+            rotation_ = rotationXYZ(fk.cabinPose[3], fk.cabinPose[4], fk.cabinPose[5]);
+        }
+
+        // Refinement on the plant's own model (per-cable w and EA): Newton with a central
+        // finite-difference Jacobian of the static wrench.
+        const double forceTolN = 1e-7 * weightN;
+        const double momentTolNm = 1e-7 * weightN * 1.0;
         wrench = staticWrench(position_, rotation_);
-        ++result.refineIterations;
+        for (int it = 0; it < 12; ++it) {
+            if (wrench.allFinite() && wrench.head<3>().norm() <= forceTolN &&
+                wrench.tail<3>().norm() <= momentTolNm)
+                break;
+            if (!wrench.allFinite()) break;
+            Mat6 jacobian;
+            const double delta = 1e-6;
+            for (int j = 0; j < 6; ++j) {
+                Vec3 dp = Vec3::Zero(), dr = Vec3::Zero();
+                (j < 3 ? dp : dr)[j % 3] = delta;
+                const Vec6 plus =
+                    staticWrench(position_ + dp, stewart_detail::expRotation(dr) * rotation_);
+                const Vec6 minus =
+                    staticWrench(position_ - dp, stewart_detail::expRotation(-dr) * rotation_);
+                jacobian.col(j) = (plus - minus) / (2.0 * delta);
+            }
+            const Vec6 dx = -jacobian.partialPivLu().solve(wrench);
+            if (!dx.allFinite()) break;
+            position_ += dx.head<3>();
+            rotation_ = orthonormalised(stewart_detail::expRotation(dx.tail<3>()) * rotation_);
+            wrench = staticWrench(position_, rotation_);
+            ++result.refineIterations;
+        }
+        if (!towers_.enabled() || !wrench.allFinite()) break;
+        // The towers' static deflection under the cables at rest there.
+        {
+            CableSet cables = cables_;
+            Vec3 force, moment;
+            cables.evaluate(position_, rotation_, Vec3::Zero(), Vec3::Zero(), lengthsM_, force,
+                            moment);
+            std::array<Vec3, kCableCount> towerForce{};
+            staticCableWind(cables, position_, force, moment, &towerForce);
+            for (int i = 0; i < kCableCount; ++i) towerForce[i] += cables.sample(i).forceOnTowerN;
+            const std::array<Vec3, kCableCount> before = towers_.offsetsM();
+            towers_.settleStatic(towerForce);
+            double moved = 0.0;
+            for (int i = 0; i < kCableCount; ++i)
+                moved = std::max(moved, (towers_.offsetsM()[i] - before[i]).norm());
+            if (moved < 1e-10) break;
+        }
     }
+    cables_.setTowerMotion(towers_.offsetsM(), still);
     result.cabinPose = cabinPoseVector();
     result.forceResidualN = wrench.head<3>().norm();
     result.momentResidualNm = wrench.tail<3>().norm();
@@ -219,7 +261,18 @@ PlantSettleResult Plant::settle(const std::array<double, kCableCount>& lengthsAt
                      rotation_.transpose() * Vec3(0.0, 0.0, -gravityMPerS2_));
     cables_.evaluate(position_, rotation_, velocity_, omega_, lengthsM_, cableForceN_,
                      cableMomentNm_);
+    if (modes_.enabled()) {
+        for (int i = 0; i < kCableCount; ++i) {
+            anchorsGlobalM_[i] = cables_.sample(i).anchorGlobalM;
+            towerTopsNowM_[i] = cables_.towerTopM(i);
+            meanTensionN_[i] =
+                0.5 * (cables_.solution(i).tensionTopN() + cables_.solution(i).tensionBottomN());
+        }
+        modes_.settleStatic(anchorsGlobalM_, towerTopsNowM_, meanTensionN_, &wind_);
+    }
+    evaluateCables();
     computeAcceleration();
+    result.towerResidualN = towers_.residualN(towerForceN_);
     settled_ = true;
     result.ok = true;
     return result;
@@ -271,22 +324,84 @@ void Plant::stepOnce() {
     for (int k = 1; k <= substeps_; ++k) {
         const Vec3 vHalf = velocity_ + 0.5 * h * acceleration_;
         const Vec3 omegaHalf = omega_ + 0.5 * h * angularAcceleration_;
+        towers_.kick(0.5 * h);
+        modes_.kick(0.5 * h);
         position_ += h * vHalf;
         rotation_ = stewart_detail::expRotation(h * omegaHalf) * rotation_;
+        towers_.drift(h);
+        if (modes_.enabled()) {
+            anchorVelocities(vHalf, omegaHalf);
+            modes_.drift(h, anchorVelocityMPerS_, towers_.velocitiesMPerS());
+        }
         const double f = static_cast<double>(k) / substeps_;
         for (int i = 0; i < kCableCount; ++i)
             lengthsM_[i] = lengthsStart[i] + f * (lengthsEnd[i] - lengthsStart[i]);
         velocity_ = vHalf;
         omega_ = omegaHalf;
-        cables_.evaluate(position_, rotation_, velocity_, omega_, lengthsM_, cableForceN_,
-                         cableMomentNm_);
+        evaluateCables();
         computeAcceleration();
         velocity_ = vHalf + 0.5 * h * acceleration_;
         omega_ = omegaHalf + 0.5 * h * angularAcceleration_;
+        towers_.kick(0.5 * h);
+        modes_.kick(0.5 * h);
     }
     lengthsM_ = lengthsEnd;
     ++steps_;
     if (steps_ % 1024 == 0) rotation_ = orthonormalised(rotation_);
+}
+
+void Plant::anchorVelocities(const Vec3& velocityMPerS, const Vec3& omegaRadPerS) {
+    for (int i = 0; i < kCableCount; ++i)
+        anchorVelocityMPerS_[i] =
+            velocityMPerS + omegaRadPerS.cross(rotation_ * parameters_.anchorsM[i]);
+}
+
+void Plant::evaluateCables() {
+    cables_.setTowerMotion(towers_.offsetsM(), towers_.velocitiesMPerS());
+    cables_.evaluate(position_, rotation_, velocity_, omega_, lengthsM_, cableForceN_,
+                     cableMomentNm_);
+    for (int i = 0; i < kCableCount; ++i) towerForceN_[i] = cables_.sample(i).forceOnTowerN;
+    if (modes_.enabled()) {
+        anchorVelocities(velocity_, omega_);
+        for (int i = 0; i < kCableCount; ++i) {
+            anchorsGlobalM_[i] = position_ + rotation_ * parameters_.anchorsM[i];
+            towerTopsNowM_[i] = cables_.towerTopM(i);
+            const CatenarySolution& c = cables_.solution(i);
+            meanTensionN_[i] =
+                cables_.sample(i).failed ? 0.0 : 0.5 * (c.tensionTopN() + c.tensionBottomN());
+        }
+        modes_.evaluate(anchorsGlobalM_, anchorVelocityMPerS_, towerTopsNowM_,
+                        towers_.velocitiesMPerS(), meanTensionN_, &wind_);
+        for (int i = 0; i < kCableCount; ++i) {
+            const Vec3& f = modes_.anchorForceN(i);
+            cableForceN_ += f;
+            cableMomentNm_ += (anchorsGlobalM_[i] - position_).cross(f);
+            towerForceN_[i] += modes_.towerForceN(i);
+        }
+    }
+    towers_.setForces(towerForceN_);
+}
+
+void Plant::staticCableWind(const CableSet& cables, const Vec3& positionM, Vec3& forceN,
+                            Vec3& momentNm, std::array<Vec3, kCableCount>* towerForceN) const {
+    if (towerForceN != nullptr)
+        for (Vec3& f : *towerForceN) f.setZero();
+    if (!modes_.enabled()) return;
+    std::array<Vec3, kCableCount> anchors{}, tops{};
+    std::array<double, kCableCount> tensions{};
+    for (int i = 0; i < kCableCount; ++i) {
+        anchors[i] = cables.sample(i).anchorGlobalM;
+        tops[i] = cables.towerTopM(i);
+        tensions[i] =
+            0.5 * (cables.solution(i).tensionTopN() + cables.solution(i).tensionBottomN());
+    }
+    CableModes modes = modes_;
+    modes.settleStatic(anchors, tops, tensions, &wind_);
+    for (int i = 0; i < kCableCount; ++i) {
+        forceN += modes.anchorForceN(i);
+        momentNm += (anchors[i] - positionM).cross(modes.anchorForceN(i));
+        if (towerForceN != nullptr) (*towerForceN)[i] = modes.towerForceN(i);
+    }
 }
 
 void Plant::updateMass() {
@@ -296,7 +411,6 @@ void Plant::updateMass() {
 
 Vec6 Plant::otherWrench(const Vec3& positionM, const Mat3& rotation, const Vec3& velocityMPerS,
                         const Vec3& omegaRadPerS, Vec3* windForceN) const {
-    (void)positionM;
     const Vec3 g(0.0, 0.0, -gravityMPerS2_);
     const Vec3 rigidWeight = rigid_.massKg * g;
     const Vec3 movingWeight = moving_.massKg * g;
@@ -309,7 +423,8 @@ Vec6 Plant::otherWrench(const Vec3& positionM, const Mat3& rotation, const Vec3&
     moment += rotation * dynamicMomentBodyNm_;
     // Wind drag at the centre of pressure.
     const Vec3 lever = rotation.col(2) * parameters_.settings.wind.centreOfPressureHeightM;
-    const Vec3 drag = wind_.dragForceN(velocityMPerS + omegaRadPerS.cross(lever));
+    const Vec3 drag =
+        wind_.dragForceAtN(positionM + lever, velocityMPerS + omegaRadPerS.cross(lever));
     force += drag;
     moment += lever.cross(drag) - angularDampingNmsPerRad_ * omegaRadPerS;
     if (windForceN != nullptr) *windForceN = drag;
@@ -440,6 +555,8 @@ PlantEnergy Plant::energy() const {
     const double zMoving = (position_ + rotation_ * moving_.cogM).z();
     e.gravityJ = gravityMPerS2_ * (rigid_.massKg * zRigid + moving_.massKg * zMoving);
     e.cableJ = cables_.potentialEnergyJ();
+    e.cableModesJ = modes_.energyJ();
+    e.towersJ = towers_.energyJ();
     return e;
 }
 
@@ -449,8 +566,23 @@ void Plant::setCabinState(const Vec3& positionM, const Mat3& rotation, const Vec
     rotation_ = orthonormalised(rotation);
     velocity_ = velocityMPerS;
     omega_ = omegaRadPerS;
-    cables_.evaluate(position_, rotation_, velocity_, omega_, lengthsM_, cableForceN_,
-                     cableMomentNm_);
+    evaluateCables();
+    computeAcceleration();
+}
+
+void Plant::setCableModeAmplitude(int cable, int mode, int direction, double amplitudeM) {
+    if (!valid(cable) || mode < 0 || mode >= modes_.modes() || direction < 0 ||
+        direction >= CableModes::kDirections)
+        return;
+    modes_.setAmplitudeM(cable, mode, direction, amplitudeM);
+    evaluateCables();
+    computeAcceleration();
+}
+
+void Plant::setTowerOffset(int tower, const Vec3& offsetM) {
+    if (!valid(tower)) return;
+    towers_.setOffsetM(tower, offsetM);
+    evaluateCables();
     computeAcceleration();
 }
 
@@ -459,6 +591,7 @@ Vec6 Plant::staticWrench(const Vec3& positionM, const Mat3& rotation) const {
     Vec3 force, moment;
     cables.evaluate(positionM, rotation, Vec3::Zero(), Vec3::Zero(), lengthsM_, force, moment);
     if (cables.failedCount() > 0) return Vec6::Constant(kNaN);
+    staticCableWind(cables, positionM, force, moment, nullptr);
     Vec6 w = otherWrench(positionM, rotation, Vec3::Zero(), Vec3::Zero(), nullptr);
     w.head<3>() += force;
     w.tail<3>() += moment;

@@ -6,21 +6,29 @@
 // - The cabin with the Stewart platform's fixed part is one rigid body in 6 DOF (mass, CoG and
 //   an estimated inertia: CabinMassModel), hanging on six cables (CableSet): quasi-static,
 //   massless elastic catenaries recomputed at every substep from the true anchor and tower-top
-//   positions and the true unstretched lengths, with a dashpot along each chord. The cables'
-//   own waves are not simulated (assumption of DESIGN §3.10).
+//   positions and the true unstretched lengths, with a dashpot along each chord. On top of
+//   them (plant.cables.modes > 0) each cable's first one or two transverse string modes in and
+//   out of its plane (CableModes: support excitation from both ends, drag of the wind normal
+//   to the cable, the modes' end forces fed back into the cabin and the tower tops).
+// - Towers (plant.towers.natural_frequency_hz > 0): each tower top is the first bending mode
+//   of its tower in the horizontal plane (TowerCompliance), driven by the cable's force on it;
+//   the cable's exit point moves with it.
 // - Unstretched length of cable i: L0_i = (length the controller believes at encoder zero,
 //   given to settle()) + the plant's zero offset + true drum radius x motor angle / gear ratio.
 // - Winches: WinchServo (position loop, speed and torque limits, brake). Legs: LegActuator
 //   (second-order servo with the catalogue limits, stroke ends, overload trip). The platform's
 //   pose, twist and reaction wrench on the cabin: PlatformLoad (core forward kinematics and
 //   inverse dynamics); the moving body rides in the cabin's composite inertia.
-// - Wind: WindModel (mean + first-order gusts), drag at the centre of pressure on the cabin
-//   axis. Structural damping: chord dashpots, a small angular dashpot.
+// - Wind: WindModel (mean + first-order or Kaimal gusts, frozen turbulence: the cabin and each
+//   point of the cables see the gust at their own places), drag at the centre of pressure on
+//   the cabin axis and along the cables. Structural damping: chord dashpots, a small angular
+//   dashpot.
 //
 // Integration
 // - Fixed plant step `stepS` (default 1 ms): winches, legs, platform and wind advance once per
 //   step; the cabin on its cables advances in `substeps` (default 1) Störmer-Verlet
-//   (kick-drift-kick leapfrog) substeps of h = stepS / substeps, with the cable lengths
+//   (kick-drift-kick leapfrog) substeps of h = stepS / substeps (the cable modes and the tower
+//   tops kicked and drifted with the cabin, forces from positions), with the cable lengths
 //   interpolated linearly across the step. Verlet is symplectic and second order: with
 //   damping off its energy error stays bounded (no drift) at (omega h)^2 / 4 of a mode's
 //   energy, and its frequency error is (omega h)^2 / 24. One catenary evaluation per cable and
@@ -31,10 +39,11 @@
 //   deg zenith limit, omega = 133 rad/s. Verlet is stable for omega h < 2: h = 1 ms gives
 //   omega h = 0.13 (a margin of 15), frequency error 0.07 %, energy wobble 0.4 % of a mode's
 //   energy (0.15 % measured at the zenith). The full-scale configuration's modes are below
-//   2 Hz. More substeps buy nothing here and cost 0.9 ms per simulated second each (see
-//   tests/bench/plant_bench.cpp); raise them for a stiffer machine. The plant step of 1 ms
-//   also keeps the leg servo (30 Hz) at omega dt = 0.19, where its saturated phases are
-//   integrated by Euler, and gives the simulators a 1 ms time grid.
+//   2 Hz. The cables' string modes (1.7 Hz, 3.4 Hz for the second, on the 50 m model) and the
+//   towers (3 Hz) are slower than the stiffest cabin mode. More substeps buy nothing here and cost
+//   0.9 ms per simulated second each (see tests/bench/plant_bench.cpp); raise them for a stiffer
+//   machine. The plant step of 1 ms also keeps the leg servo (30 Hz) at omega dt = 0.19, where its
+//   saturated phases are integrated by Euler, and gives the simulators a 1 ms time grid.
 // - The clock is virtual: advanceTo()/step() run as fast as the machine allows (time is
 //   steps x stepS, exactly). RealTimePacer paces a loop to the wall clock when wanted.
 //
@@ -46,10 +55,12 @@
 #include "core/stewart/StewartGeometry.hpp"
 #include "drivers/sim/PlantPort.hpp"
 #include "drivers/sim/plant/CabinMassModel.hpp"
+#include "drivers/sim/plant/CableModes.hpp"
 #include "drivers/sim/plant/CableSet.hpp"
 #include "drivers/sim/plant/LegActuator.hpp"
 #include "drivers/sim/plant/PlantParameters.hpp"
 #include "drivers/sim/plant/PlatformLoad.hpp"
+#include "drivers/sim/plant/TowerCompliance.hpp"
 #include "drivers/sim/plant/WinchServo.hpp"
 #include "drivers/sim/plant/WindModel.hpp"
 
@@ -67,13 +78,18 @@ struct PlantSettleResult {
     /// |static force| and |static moment| left on the cabin at rest there (N, N m).
     double forceResidualN = 0.0;
     double momentResidualNm = 0.0;
+    /// max |k x - F_h| over the tower tops at rest (N); 0 with rigid towers.
+    double towerResidualN = 0.0;
+    int towerPasses = 0;  ///< fixed-point passes over the towers' static deflection
 };
 
 struct PlantEnergy {
     double kineticJ = 0.0;
-    double gravityJ = 0.0;  ///< suspended masses, from z = 0
-    double cableJ = 0.0;    ///< strain + own weight of the six catenaries
-    double totalJ() const { return kineticJ + gravityJ + cableJ; }
+    double gravityJ = 0.0;     ///< suspended masses, from z = 0
+    double cableJ = 0.0;       ///< strain + own weight of the six catenaries
+    double cableModesJ = 0.0;  ///< the cables' transverse modes (CableModes::energyJ)
+    double towersJ = 0.0;      ///< the tower tops (TowerCompliance::energyJ)
+    double totalJ() const { return kineticJ + gravityJ + cableJ + cableModesJ + towersJ; }
 };
 
 /// Everything worth logging, at one instant.
@@ -192,6 +208,13 @@ class Plant final : public PlantPort {
     const PlantParameters& parameters() const { return parameters_; }
     const CabinMassModel& massModel() const { return massModel_; }
     const CableSet& cables() const { return cables_; }
+    const CableModes& cableModes() const { return modes_; }
+    const TowerCompliance& towers() const { return towers_; }
+    /// For studies and tests: sets one cable mode's amplitude (m), its velocity kept, and the
+    /// forces re-evaluated.
+    void setCableModeAmplitude(int cable, int mode, int direction, double amplitudeM);
+    /// For studies and tests: displaces a tower top (horizontal, m) and re-evaluates.
+    void setTowerOffset(int tower, const Vec3& offsetM);
     const WinchServo& winch(int i) const { return winches_[i]; }
     const LegActuator& leg(int i) const { return legs_[i]; }
     const StewartGeometry& stewartGeometry() const { return geometry_; }
@@ -203,6 +226,14 @@ class Plant final : public PlantPort {
     Vec6 otherWrench(const Vec3& positionM, const Mat3& rotation, const Vec3& velocityMPerS,
                      const Vec3& omegaRadPerS, Vec3* windForceN) const;
     void computeAcceleration();
+    /// Cables (catenaries with the towers' motion), their modes and the towers' forces at the
+    /// current state: cableForceN_, cableMomentNm_ and the towers' accelerations.
+    void evaluateCables();
+    /// The cables' static wind load at rest on the cabin (force, moment about positionM) for a
+    /// solved CableSet `cables`, and on the tower tops.
+    void staticCableWind(const CableSet& cables, const Vec3& positionM, Vec3& forceN,
+                         Vec3& momentNm, std::array<Vec3, kCableCount>* towerForceN) const;
+    void anchorVelocities(const Vec3& velocityMPerS, const Vec3& omegaRadPerS);
     Vec6 trueLegLengths() const;
     Vec6 legRates() const;
 
@@ -210,6 +241,14 @@ class Plant final : public PlantPort {
     StewartGeometry geometry_;
     CabinMassModel massModel_;
     CableSet cables_;
+    CableModes modes_;
+    TowerCompliance towers_;
+    // Scratch for the modes (members: no allocation, no large stack frames in the loop).
+    std::array<Vec3, kCableCount> anchorsGlobalM_{};
+    std::array<Vec3, kCableCount> anchorVelocityMPerS_{};
+    std::array<Vec3, kCableCount> towerTopsNowM_{};
+    std::array<Vec3, kCableCount> towerForceN_{};
+    std::array<double, kCableCount> meanTensionN_{};
     std::array<WinchServo, kCableCount> winches_;
     std::array<LegActuator, kLegCount> legs_;
     PlatformLoad platform_;

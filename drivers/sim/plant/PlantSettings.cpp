@@ -45,6 +45,14 @@ std::string PlantSettings::validate() const {
     c.check("wind.drag_area_m2", wind.dragAreaM2, 0.0, 1000.0);
     c.check("wind.centre_of_pressure_height_m", wind.centreOfPressureHeightM, -20.0, 20.0);
 
+    c.check("wind.gust_spectrum", wind.gustSpectrum, 0, 1);
+    c.check("cables.modes", cables.modes, 0, 2);
+    c.check("cables.structural_damping_ratio", cables.structuralDampingRatio, 0.0, 0.2);
+    c.check("cables.drag_coefficient", cables.dragCoefficient, 0.0, 3.0);
+    c.check("towers.modal_mass_kg", towers.modalMassKg, 1.0, 1e8);
+    c.check("towers.natural_frequency_hz", towers.naturalFrequencyHz, 0.0, 50.0);
+    c.check("towers.damping_ratio", towers.dampingRatio, 0.0, 0.5);
+
     c.check("damping.cable_chord_Ns_per_m", damping.cableChordNsPerM, 0.0, 1e5);
     c.check("damping.angular_Nms_per_rad", damping.angularNmsPerRad, 0.0, 1e5);
 

@@ -41,6 +41,31 @@ struct WindSettings {
     /// Height of the centre of pressure above the cabin frame origin (on the cabin axis).
     /// Estimate: centroid of the hemisphere's side silhouette, 4 r / (3 pi) = 0.212 m at r = 0.5 m.
     double centreOfPressureHeightM = 0.212;
+    /// Gust spectrum: 0 first-order (one Ornstein-Uhlenbeck process per component, falls as
+    /// f^-2), 1 Kaimal (IEC 61400-1, f^(-5/3); GustSpectrum.hpp). Same sigma and integral scale.
+    int gustSpectrum = 0;
+};
+
+/// Transverse dynamics of the cables on top of the quasi-static catenary (CableModes.hpp).
+struct CableDynamicsSettings {
+    /// String modes per cable and direction (in and out of the cable's plane): 0 massless
+    /// quasi-static cables (no wind on them), 1 or 2.
+    int modes = 0;
+    /// Estimate: steel spiral strand at small amplitude, 0.1-1 % of critical (interwire
+    /// friction); 0.5 % taken. Aerodynamic damping comes on top from the drag.
+    double structuralDampingRatio = 0.005;
+    /// Drag coefficient of the strand against the wind normal to it (cross-flow principle).
+    /// EN 1991-1-4 sec. 7.9.2 (fig. 7.28): circular cylinder below Re = 2e5, c_f,0 = 1.2 (the
+    /// 50 m model's 10 mm strand at 1-8 m/s: Re = 700-5600).
+    double dragCoefficient = 1.2;
+};
+
+/// First bending mode of each tower top in the horizontal plane (TowerCompliance.hpp).
+struct TowerSettings {
+    double modalMassKg = 400.0;
+    /// 0: rigid towers.
+    double naturalFrequencyHz = 0.0;
+    double dampingRatio = 0.01;
 };
 
 /// Structural damping: the only dissipation besides aerodynamic drag.
@@ -83,6 +108,8 @@ struct PlantSettings {
     PlantErrorSettings errors;
     WindSettings wind;
     DampingSettings damping;
+    CableDynamicsSettings cables;
+    TowerSettings towers;
     WinchServoSettings winchServo;
     LegServoSettings legServo;
     PlantTimingSettings timing;
