@@ -48,12 +48,17 @@ void CableModes::computeLoads(int i, const Vec3& anchorM, const Vec3& anchorVelo
     directions_[i][0] = n;
     directions_[i][1] = b;
     const double mu = massPerLength_[i];
-    const double tension = std::max(tensionN, 0.0);
+    if (still || !(slowLengthM_[i] > 0.0)) {
+        slowTensionN_[i] = std::max(tensionN, 0.0);
+        slowLengthM_[i] = lengthM;
+    }
+    const double tension = slowTensionN_[i];
+    const double modeLengthM = slowLengthM_[i];
     ModeArray qDot{};
     for (int m = 0; m < modes_; ++m) {
         const double order = m + 1;
-        stiffness_[i][m] = tension * order * order * kPiValue * kPiValue / (2.0 * lengthM);
-        modalMass_[i][m] = 0.5 * mu * lengthM;
+        stiffness_[i][m] = tension * order * order * kPiValue * kPiValue / (2.0 * modeLengthM);
+        modalMass_[i][m] = 0.5 * mu * modeLengthM;
         damping_[i][m] = 2.0 * dampingRatio_ * std::sqrt(stiffness_[i][m] * modalMass_[i][m]);
         for (int d = 0; d < kDirections; ++d) {
             const Vec3& dir = directions_[i][d];
@@ -128,6 +133,17 @@ void CableModes::settleStatic(const std::array<Vec3, kCableCount>& anchorM,
     if (modes_ == 0) return;
     for (int i = 0; i < kCableCount; ++i)
         computeLoads(i, anchorM[i], Vec3::Zero(), towerM[i], Vec3::Zero(), tensionN[i], wind, true);
+}
+
+void CableModes::track(const std::array<double, kCableCount>& tensionN,
+                       const std::array<Vec3, kCableCount>& anchorM,
+                       const std::array<Vec3, kCableCount>& towerM, double dtS) {
+    if (modes_ == 0) return;
+    const double a = std::min(1.0, dtS / kSlowTimeS);
+    for (int i = 0; i < kCableCount; ++i) {
+        slowTensionN_[i] += a * (std::max(tensionN[i], 0.0) - slowTensionN_[i]);
+        slowLengthM_[i] += a * ((towerM[i] - anchorM[i]).norm() - slowLengthM_[i]);
+    }
 }
 
 void CableModes::kick(double hS) {

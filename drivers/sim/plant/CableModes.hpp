@@ -30,9 +30,13 @@
 //   the chord; the wind at each point from WindModel (frozen turbulence). Relative velocity
 //   makes the aerodynamic damping.
 // - Structural damping c_m = 2 zeta sqrt(k_m M_m) on qdot_m (relative to the chord).
-// - T is the mean of the catenary's end tensions, L the chord, both from the current state:
-//   the modal stiffness follows the tension (the energy of a mode is then conserved to the
-//   order of q^2 dT, not exactly).
+// - T is the mean of the catenary's end tensions and L the chord, both low-passed with a time
+//   constant of kSlowTimeS (5 s): k_m and M_m follow the path's slow changes adiabatically but
+//   are constant over a vibration, which keeps the coupled system exactly conservative without
+//   damping (a k_m following the fast tension without the matching second-order end forces,
+//   1/2 q^2 dk/dx, would pump energy in: the cabin's 3.5 Hz modulates the tension at twice the
+//   string's 1.76 Hz). So the parametric excitation of the strings by the tension's fast
+//   fluctuation is not modelled.
 // Not modelled: the sag's stiffening of the symmetric in-plane mode (Irvine's lambda^2; the
 //   mode is a taut-string mode in both directions), axial waves, the cable's sag in the
 //   drag (the points lie on the chord).
@@ -73,6 +77,11 @@ class CableModes {
     void settleStatic(const std::array<Vec3, kCableCount>& anchorM,
                       const std::array<Vec3, kCableCount>& towerM,
                       const std::array<double, kCableCount>& tensionN, const WindModel* wind);
+    static constexpr double kSlowTimeS = 5.0;
+    /// Once per plant step: the slow tension and chord the modal stiffness and mass use.
+    void track(const std::array<double, kCableCount>& tensionN,
+               const std::array<Vec3, kCableCount>& anchorM,
+               const std::array<Vec3, kCableCount>& towerM, double dtS);
     /// pdot += h pddot (Verlet kick).
     void kick(double hS);
     /// q += h qdot with the ends' velocities (Verlet drift), in the directions of the last
@@ -114,6 +123,8 @@ class CableModes {
     std::array<std::array<double, kMaxModes>, kCableCount> modalMass_{};
     std::array<std::array<double, kMaxModes>, kCableCount> damping_{};
     std::array<std::array<Vec3, kDirections>, kCableCount> directions_{};
+    std::array<double, kCableCount> slowTensionN_{};
+    std::array<double, kCableCount> slowLengthM_{};
     std::array<Vec3, kCableCount> anchorForceN_{};
     std::array<Vec3, kCableCount> towerForceN_{};
 };

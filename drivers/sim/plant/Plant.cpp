@@ -346,6 +346,7 @@ void Plant::stepOnce() {
         modes_.kick(0.5 * h);
     }
     lengthsM_ = lengthsEnd;
+    modes_.track(meanTensionN_, anchorsGlobalM_, towerTopsNowM_, dt_);
     ++steps_;
     if (steps_ % 1024 == 0) rotation_ = orthonormalised(rotation_);
 }
