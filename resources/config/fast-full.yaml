@@ -236,11 +236,27 @@ plant:
     drag_coefficient: 1.0
     drag_area_m2: 0.0                    # 0: pi r^2 of the 13 m cabin
     centre_of_pressure_height_m: 2.76    # estimate: 4 r / (3 pi) at r = 6.5 m
+    # IEC 61400-1 Kaimal spectrum (f^-5/3) as a sum of 14 OU processes (GustSpectrum.hpp);
+    # 0: one first-order process per component (f^-2). Same sigma and integral length.
+    gust_spectrum: 1
   damping:
     # estimate: the 50 m model's scaled with the critical damping 2 sqrt(k m) of the slowest
     # mode, ~10 kN/m x 30 t against ~250 N/m x 157 kg: 87x.
     cable_chord_Ns_per_m: 13000.0
     angular_Nms_per_rad: 50000.0
+  cables:
+    modes: 2                             # ~0.25 and 0.5 Hz: 220 kN on 10 kg/m over ~300 m
+    structural_damping_ratio: 0.005      # estimate: as the 50 m model's strand
+    # EN 1991-1-4 sec. 7.9.2, fig. 7.28: 46 mm at 4-8 m/s is Re 1.2e4-2.5e4 < 2e5: 1.2.
+    drag_coefficient: 1.2
+  towers:
+    # estimate: steel lattice towers of 100-170 m (published) carrying ~200 kN of horizontal
+    # cable pull: ~600 t of steel each; 33/140 of it at the top plus a ~20 t pulley house.
+    modal_mass_kg: 1.6e5
+    # estimate: lattice towers of 100-170 m ring at 0.5-1 Hz in first bending: 0.6 Hz,
+    # k = 2.3e6 N/m, ~9 cm at the top under ~200 kN.
+    natural_frequency_hz: 0.6
+    damping_ratio: 0.01                  # EN 1991-1-4 Annex F, table F.2, as the 50 m model
   winch_servo:
     natural_frequency_hz: 3.0            # estimate: slower loop of a 380 kW drive
     damping_ratio: 0.8

@@ -313,9 +313,28 @@ plant:
     drag_coefficient: 1.0                # estimate: 0.7 N at 1.2 m/s on the 1 m hemisphere
     drag_area_m2: 0.0                    # 0: pi r^2 of the cabin
     centre_of_pressure_height_m: 0.212   # estimate: 4 r / (3 pi)
+    # IEC 61400-1 Kaimal spectrum (f^-5/3) as a sum of 14 OU processes (GustSpectrum.hpp);
+    # 0: one first-order process per component (f^-2). Same sigma and integral length.
+    gust_spectrum: 1
   damping:
     cable_chord_Ns_per_m: 150.0          # estimate: ~1 % of critical in the slowest mode
     angular_Nms_per_rad: 2.0
+  cables:          # transverse string modes on the catenaries (CableModes.hpp)
+    modes: 2                             # first two per direction: 1.76 and 3.5 Hz at the zenith
+    # estimate: steel spiral strand at small amplitude, 0.1-1 % of critical; the drag's
+    # aerodynamic damping comes on top.
+    structural_damping_ratio: 0.005
+    # EN 1991-1-4 sec. 7.9.2, fig. 7.28: circular cylinder below Re = 2e5 (10 mm at 1-8 m/s:
+    # Re 700-5600), c_f,0 = 1.2.
+    drag_coefficient: 1.2
+  towers:          # first bending mode of each tower top, horizontal (TowerCompliance.hpp)
+    # estimate: a 21 m steel lattice mast of about 2 t for a 1-3 kN pulley load; cantilever
+    # modal mass 33/140 of the shaft at the top, plus a ~100 kg pulley head: ~600 kg.
+    modal_mass_kg: 600.0
+    # estimate: 20-30 m lattice masts ring at 2-4 Hz: 3 Hz, k = 2.1e5 N/m, ~5 mm under ~1 kN.
+    natural_frequency_hz: 3.0
+    # EN 1991-1-4 Annex F, table F.2: lattice towers delta_s 0.05-0.08, zeta = delta / 2 pi.
+    damping_ratio: 0.01
   winch_servo:
     natural_frequency_hz: 8.0            # estimate: position loop of a drive on a big drum
     damping_ratio: 0.8

@@ -103,7 +103,11 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
     for (int n = 1; std::getline(in, line); ++n) {
         if (n <= plantLine || line.empty() || line[0] == '#') continue;
         const std::size_t colon = line.find(':');
-        if (line.rfind("  ", 0) != 0 || colon == std::string::npos || line[2] == '#') continue;
+        // Comment lines at any depth (the estimates' reasoning) are not keys.
+        const std::size_t first = line.find_first_not_of(' ');
+        if (line.rfind("  ", 0) != 0 || colon == std::string::npos || first == std::string::npos ||
+            line[first] == '#')
+            continue;
         const bool leaf = line.rfind("    ", 0) == 0;
         const std::string key =
             line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
@@ -124,7 +128,8 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
         }
         ++checked;
     }
-    EXPECT_EQ(checked, 35);  // seed + 27 plant fields + 7 tracker fields
+    // seed + 34 plant fields (27 + wind.gust_spectrum, 3 cables, 3 towers) + 7 tracker fields
+    EXPECT_EQ(checked, 42);
 }
 
 TEST(SimSettingsLoader, ErrorsReadLikeTheCoreLoaders) {
