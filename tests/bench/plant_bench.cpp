@@ -3,7 +3,10 @@
 // pulse card streams them), and the six legs following a 10 mm / 0.5 Hz heave of the
 // platform plus a 0.5 deg roll (references from inverse kinematics every step), wind 1.2 m/s
 // with 15 % turbulence, the default plant step (1 ms). Arguments: legs active or not, and the
-// number of Verlet substeps (default 1).
+// number of Verlet substeps (default 1), and the honest dynamics (issue 11) off or on: the
+// cables' two transverse string modes per direction with drag (CableModes), the compliant
+// towers (TowerCompliance) and the Kaimal gusts with frozen turbulence, as fast50m.yaml sets
+// them. Requirement (issue 11): the 1260 s arc in at most 15 s of wall time with them on.
 //
 // Requirement (issue 3): the paper's 21-minute arc (1260 s) at least 200x faster than real
 // time on one core, i.e. at most 5 ms of wall time per simulated second. Counters:
@@ -31,10 +34,17 @@ namespace {
 void BM_PlantSimulatedSecond(benchmark::State& state) {
     const bool legsActive = state.range(0) != 0;
     const int substeps = static_cast<int>(state.range(1));
+    const bool dynamics = state.range(2) != 0;
     const Config config = loadConfig(std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml");
     PlantSettings settings;
     settings.wind.meanSpeedMPerS = 1.2;
     settings.timing.substeps = substeps;
+    if (dynamics) {  // fast50m.yaml's values
+        settings.cables.modes = 2;
+        settings.towers.naturalFrequencyHz = 3.0;
+        settings.towers.modalMassKg = 600.0;
+        settings.wind.gustSpectrum = 1;
+    }
     Plant plant(PlantParameters::draw(config, settings, 1));
     const test::PlannedStart start = test::plannedStart(config);  // zenith
     const StewartGeometry& geometry = plant.stewartGeometry();
@@ -77,14 +87,16 @@ void BM_PlantSimulatedSecond(benchmark::State& state) {
         simulatedS / 1260.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     state.counters["step_ms"] = dt * 1e3;
     state.counters["substeps"] = plant.substeps();
+    state.counters["dynamics"] = dynamics ? 1.0 : 0.0;
     state.counters["sim_s_total"] = plant.timeS();
 }
 BENCHMARK(BM_PlantSimulatedSecond)
-    ->ArgNames({"legs", "substeps"})
-    ->Args({0, 1})
-    ->Args({1, 1})
-    ->Args({1, 2})
-    ->Args({1, 4})
+    ->ArgNames({"legs", "substeps", "dynamics"})
+    ->Args({0, 1, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({1, 2, 1})
+    ->Args({1, 4, 0})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

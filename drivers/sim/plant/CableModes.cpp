@@ -29,6 +29,9 @@ CableModes::CableModes(const CableDynamicsSettings& settings,
     for (int i = 0; i < kCableCount; ++i) massPerLength_[i] = cables[i].weightNPerM / gravityMPerS2;
     for (auto& f : anchorForceN_) f.setZero();
     for (auto& f : towerForceN_) f.setZero();
+    for (int m = 0; m < kMaxModes; ++m)
+        for (int j = 0; j < kDragPoints; ++j)
+            shape_[m][j] = std::sin((m + 1) * kPiValue * (j + 0.5) / kDragPoints);
     for (auto& d : directions_) {
         d[0] = Vec3::UnitZ();
         d[1] = Vec3::UnitY();
@@ -78,18 +81,20 @@ void CableModes::computeLoads(int i, const Vec3& anchorM, const Vec3& anchorVelo
             if (!still) {
                 velocity = (1.0 - s) * anchorVelocity + s * towerVelocity;
                 for (int m = 0; m < modes_; ++m) {
-                    const double shape = std::sin((m + 1) * kPiValue * s);
+                    const double shape = shape_[m][j];
                     for (int d = 0; d < kDirections; ++d)
                         velocity += qDot[m][d] * shape * directions_[i][d];
                 }
             }
-            Vec3 relative = wind->velocityAtMPerS(point) - velocity;
+            Vec3 relative =
+                (still || !windSampled_ ? wind->velocityAtMPerS(point) : windAtMPerS_[i][j]) -
+                velocity;
             relative -= relative.dot(e) * e;
             const Vec3 f = dragPerLength_ * relative.norm() * relative * dx;  // N on dx
             anchorLoad += (1.0 - s) * f;
             towerLoad += s * f;
             for (int m = 0; m < modes_; ++m) {
-                const double shape = std::sin((m + 1) * kPiValue * s);
+                const double shape = shape_[m][j];
                 for (int d = 0; d < kDirections; ++d)
                     load_[i][m][d] += shape * f.dot(directions_[i][d]);
             }
@@ -144,6 +149,17 @@ void CableModes::track(const std::array<double, kCableCount>& tensionN,
         slowTensionN_[i] += a * (std::max(tensionN[i], 0.0) - slowTensionN_[i]);
         slowLengthM_[i] += a * ((towerM[i] - anchorM[i]).norm() - slowLengthM_[i]);
     }
+}
+
+void CableModes::sampleWind(const WindModel& wind, const std::array<Vec3, kCableCount>& anchorM,
+                            const std::array<Vec3, kCableCount>& towerM) {
+    if (modes_ == 0 || dragPerLength_ <= 0.0) return;
+    for (int i = 0; i < kCableCount; ++i)
+        for (int j = 0; j < kDragPoints; ++j) {
+            const double s = (j + 0.5) / kDragPoints;
+            windAtMPerS_[i][j] = wind.velocityAtMPerS(anchorM[i] + s * (towerM[i] - anchorM[i]));
+        }
+    windSampled_ = true;
 }
 
 void CableModes::kick(double hS) {

@@ -82,6 +82,11 @@ class CableModes {
     void track(const std::array<double, kCableCount>& tensionN,
                const std::array<Vec3, kCableCount>& anchorM,
                const std::array<Vec3, kCableCount>& towerM, double dtS);
+    /// Once per plant step, after the wind has stepped: the wind at the drag points (the gusts
+    /// change once per step; the points move by far less than a gust's length in a step).
+    /// Until the first call, and in settleStatic, the wind is looked up at each evaluation.
+    void sampleWind(const WindModel& wind, const std::array<Vec3, kCableCount>& anchorM,
+                    const std::array<Vec3, kCableCount>& towerM);
     /// pdot += h pddot (Verlet kick).
     void kick(double hS);
     /// q += h qdot with the ends' velocities (Verlet drift), in the directions of the last
@@ -123,6 +128,10 @@ class CableModes {
     std::array<std::array<double, kMaxModes>, kCableCount> modalMass_{};
     std::array<std::array<double, kMaxModes>, kCableCount> damping_{};
     std::array<std::array<Vec3, kDirections>, kCableCount> directions_{};
+    /// sin(m pi x / L) at the drag points.
+    std::array<std::array<double, kDragPoints>, kMaxModes> shape_{};
+    std::array<std::array<Vec3, kDragPoints>, kCableCount> windAtMPerS_{};
+    bool windSampled_ = false;
     std::array<double, kCableCount> slowTensionN_{};
     std::array<double, kCableCount> slowLengthM_{};
     std::array<Vec3, kCableCount> anchorForceN_{};

@@ -317,6 +317,7 @@ void Plant::stepOnce() {
             legs_[i].checkForce(platform_.legForcesN()[i], legForceLimitN_);
     }
     wind_.step(dt_);
+    modes_.sampleWind(wind_, anchorsGlobalM_, towerTopsNowM_);
     computeAcceleration();  // this step's platform reaction and wind at the current state
 
     // The cabin on its cables: Störmer-Verlet substeps.
