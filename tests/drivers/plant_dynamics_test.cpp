@@ -9,6 +9,7 @@
 #include <unsupported/Eigen/FFT>
 #include <vector>
 
+#include "drivers/sim/SimSettingsLoader.hpp"
 #include "drivers/sim/plant/GustSpectrum.hpp"
 #include "tests/drivers/plant_test_support.hpp"
 
@@ -226,10 +227,38 @@ TEST(PlantDynamics, SettlesAtRestWithAllNewDegreesOfFreedom) {
         "  at rest in 6 m/s: cable 1 deflected %.3f mm; over 5 s cabin %.2e m, tower %.2e m, "
         "mode %.2e m\n",
         1e3 * q0, cabinMoved, towerMoved, modeMoved);
-    // Measured: under 1e-7 m everywhere (the settle's residual, 1e-7 of the weight).
-    EXPECT_LT(cabinMoved, 1e-6);
-    EXPECT_LT(towerMoved, 1e-6);
-    EXPECT_LT(modeMoved, 1e-6);
+    // Measured: cabin 6e-10 m, tower 3e-10 m, mode 1.6e-9 m (the settle's residual).
+    EXPECT_LT(cabinMoved, 1e-8);
+    EXPECT_LT(towerMoved, 1e-8);
+    EXPECT_LT(modeMoved, 1e-8);
+}
+
+TEST(PlantDynamics, ShippedConfigurationsSettleAtRest) {
+    // Both machines with their plant sections as shipped (modes, towers, Kaimal gusts, wind).
+    for (const char* name : {"fast50m.yaml", "fast-full.yaml"}) {
+        const std::string path = std::string(M3_SOURCE_DIR) + "/resources/config/" + name;
+        const Config config = loadConfig(path);
+        PlantSettings settings = loadSimSettings(path).plant;
+        settings.wind.turbulenceIntensity = 0.0;  // steady: rest is defined
+        const test::PlannedStart start = plannedStart(config);
+        Plant plant(PlantParameters::draw(config, settings, 1));
+        const PlantSettleResult r = plant.settle(start.lengthsM, start.homeLegsM, start.cabinPose);
+        ASSERT_TRUE(r.ok) << name << ": " << r.reason;
+        double leanM = 0.0;
+        for (const Vec3& x : plant.towers().offsetsM()) leanM = std::max(leanM, x.norm());
+        const Vec3 p0 = plant.cabinPositionM();
+        plant.advanceTo(5.0);
+        const double movedM = (plant.cabinPositionM() - p0).norm();
+        std::printf(
+            "  %s: %d tower passes, residual %.2e N, towers lean up to %.1f mm, cable 1's "
+            "mode %.2f Hz; cabin moved %.2e m in 5 s\n",
+            name, r.towerPasses, r.towerResidualN, 1e3 * leanM,
+            plant.cableModes().frequencyHz(1, 0), movedM);
+        EXPECT_LT(r.towerResidualN, 1e-3);  // measured 1e-5 N (50 m) and 3e-5 N (full scale)
+        EXPECT_GT(leanM, 1e-3);
+        // Measured 6e-10 m (50 m) and 8e-11 m (full scale).
+        EXPECT_LT(movedM, 1e-8);
+    }
 }
 
 TEST(GustSpectrum, FitFollowsKaimal) {
