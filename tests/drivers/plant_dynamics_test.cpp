@@ -133,8 +133,8 @@ TEST(CableModes, FreeVibrationRingsAtTheStringFrequency) {
         std::printf("  mode %d: string %.4f Hz, rings at %.4f Hz (T %.0f N, L %.2f m)\n", mode + 1,
                     byHandHz, measuredHz, tensionN, chordM);
         // The cabin's reaction (157 kg against a 1.8 kg modal mass) shifts it by well under 0.1 %
-        // (measured 0.01-0.02 %); Verlet's own error is (omega h)^2 / 24 = 5e-6.
-        EXPECT_NEAR(measuredHz, byHandHz, 1e-3 * byHandHz);
+        // (measured 0.02 %); Verlet's own error is (omega h)^2 / 24 = 5e-6.
+        EXPECT_NEAR(measuredHz, byHandHz, 5e-4 * byHandHz);
     }
 }
 
@@ -172,11 +172,12 @@ TEST(CableModes, EnergyStaysBoundedWithDampingOff) {
     const double drift = (lastMean / lastCount - firstMean / firstCount) / vibrationJ;
     std::printf("  vibration %.4f J, modes up to %.4f J: worst deviation %.3e of it, drift %.3e\n",
                 vibrationJ, modesMax, worst / vibrationJ, drift);
-    // The energy flows between cabin, modes and towers and comes back: measured worst
-    // 1.6e-3 (the modal stiffness follows the tension, and Verlet's (omega h)^2 / 4 wobble).
+    // The energy flows between cabin, modes and towers and comes back: measured worst 4.6e-4
+    // of the vibration's energy (Verlet's (omega h)^2 / 4 wobble, the chord directions turning
+    // under the modes), drift 1.1e-5.
     EXPECT_GT(modesMax, 0.01);
-    EXPECT_LT(worst / vibrationJ, 5e-3);
-    EXPECT_LT(std::abs(drift), 1e-3);
+    EXPECT_LT(worst / vibrationJ, 1e-3);
+    EXPECT_LT(std::abs(drift), 1e-4);
 }
 
 TEST(TowerCompliance, TowerTopsDeflectStaticallyByForceOverStiffness) {
