@@ -40,7 +40,10 @@
 //   omega h = 0.13 (a margin of 15), frequency error 0.07 %, energy wobble 0.4 % of a mode's
 //   energy (0.15 % measured at the zenith). The full-scale configuration's modes are below
 //   2 Hz. The cables' string modes (1.7 Hz, 3.4 Hz for the second, on the 50 m model) and the
-//   towers (3 Hz) are slower than the stiffest cabin mode. More substeps buy nothing here and cost
+//   towers (3 Hz) are slower than the stiffest cabin mode. Their cost (tests/bench/plant_bench.cpp,
+//   legs moving, 2 substeps): 3.9 ms of CPU per simulated second without them, 7.4 ms with
+//   them (the Kaimal gusts' 42 processes, the drag at 4 points of each cable, the modes), i.e.
+//   the 1260 s arc's plant in about 9.4 s instead of 4.9 s. More substeps buy nothing here and cost
 //   0.9 ms per simulated second each (see tests/bench/plant_bench.cpp); raise them for a stiffer
 //   machine. The plant step of 1 ms also keeps the leg servo (30 Hz) at omega dt = 0.19, where its
 //   saturated phases are integrated by Euler, and gives the simulators a 1 ms time grid.
