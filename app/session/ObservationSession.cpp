@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/observations/ObservationRunner.hpp"
+#include "core/runtime/BringUpTimes.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 
 namespace m3::app {
@@ -53,7 +54,7 @@ QueueRunSummary ObservationSession::run(obs::ObservationQueue& queue) {
     }
     // The positioning move to the home pose ends before the first path is loaded.
     const Vec6 homeLegs = inverseKinematics(controller.stewart(), config_.stewart.homePose);
-    for (double t = 0.0; t < 60.0; t += 0.1) {
+    for (double t = 0.0, boundS = positioningTimeBoundS(config_); t < boundS; t += 0.1) {
         session_.advance(0.1);
         if ((controller.snapshot().legTargetsM - homeLegs).cwiseAbs().maxCoeff() < 1e-6) break;
     }

@@ -10,6 +10,7 @@
 
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
+#include "core/runtime/BringUpTimes.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
 #include "core/trajectory/CabinStart.hpp"
@@ -199,8 +200,9 @@ bool SimSession::bringUp(std::string& reason) {
         }
         advance(0.05);
     }
-    for (double t = 0.0; t < 60.0 && controller_->supervisor().state() != SupervisorState::Homed;
-         t += 0.1)
+    const double homingBoundS = homingTimeBoundS(config_);
+    for (double t = 0.0;
+         t < homingBoundS && controller_->supervisor().state() != SupervisorState::Homed; t += 0.1)
         advance(0.1);
     if (controller_->supervisor().state() != SupervisorState::Homed) {
         reason = std::string("homing did not finish: state ") +
@@ -238,7 +240,8 @@ bool SimSession::settleAtHome(SupervisorState state, double settleS) {
     // Commanded to the home pose (the positioning move done) and given settleS there.
     const Vec6 homeLegs = inverseKinematics(controller_->stewart(), config_.stewart.homePose);
     double atHomeS = 0.0;
-    for (double t = 0.0; t < 60.0; t += 0.1) {
+    const double boundS = positioningTimeBoundS(config_) + settleS;
+    for (double t = 0.0; t < boundS; t += 0.1) {
         advance(0.1);
         const ControllerSnapshot& s = controller_->snapshot();
         const bool atHome = controller_->supervisor().state() == state &&

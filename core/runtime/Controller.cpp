@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "core/feed/FeedOrientation.hpp"
+#include "core/runtime/BringUpTimes.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 
 namespace m3 {
@@ -16,9 +17,6 @@ namespace {
 // Leg moves the controller makes on its own (going home, the preadjustment's fastest form)
 // stay this far inside the actuators' speed and acceleration limits.
 constexpr double kLegRateMargin = 0.9;
-// Peak speed and acceleration of the positioning move to the home pose after homing.
-constexpr double kPositioningSpeedMPerS = 0.02;
-constexpr double kPositioningAccelMPerS2 = 0.02;
 // How much of the gap between the card's reported pending count and the scheduled one each
 // winch order takes up.
 constexpr double kPendingCorrection = 0.1;

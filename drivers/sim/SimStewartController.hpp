@@ -35,9 +35,11 @@ class SimStewartController final : public devices::StewartController {
     /// Band at each stroke end in which the limit switch reports (m).
     static constexpr double kLimitSwitchBandM = 0.2e-3;
     /// Homing is done when, with the references at the end, no leg has moved more than this
-    /// for kHomingSettleS.
+    /// for kHomingSettleS: several periods of the legs' servo (8-10 Hz on the full-scale
+    /// platform), so that a leg still ringing is not taken as at rest (over 0.05 s a leg could
+    /// pass at the turn of its swing and set its zero a count off its rest).
     static constexpr double kHomingToleranceM = 2e-6;
-    static constexpr double kHomingSettleS = 0.05;
+    static constexpr double kHomingSettleS = 0.5;
 
     SimStewartController(PlantPort& plant, const Config& config, const FaultBook& faults,
                          std::uint64_t seed);

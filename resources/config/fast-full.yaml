@@ -60,9 +60,11 @@ cabin:
 # masses, forces and speeds chosen for a 7 t platform rather than scaled.
 stewart:
   total_mass_kg: 7000.0                   # estimate: see cabin.mass_kg
-  moving_mass_kg: 2250.0                  # estimate: the 50 m model's share (12 / 37.3)
-  # estimate: the 50 m model's (0.3, 0.3, 0.5) scaled by mass x length^2 = 187.5 x 169.
-  moving_inertia_kg_m2: [9500.0, 9500.0, 15800.0]
+  # estimate: the 50 m model's share of the platform's mass, 2.5 of 37.3 kg, x 187.5
+  # (7000 / 37.3); was 2250 kg from that model's former 12 kg.
+  moving_mass_kg: 469.0
+  # estimate: the 50 m model's (0.015, 0.015, 0.025) scaled by mass x length^2 = 187.5 x 169.
+  moving_inertia_kg_m2: [475.0, 475.0, 792.0]
   moving_cog_m: [0.0, 0.0, -0.65]         # estimate: 13x
   leg_mass_kg: 700.0                      # estimate: 6 legs + moving part within the 7 t
   fixed_cog_m: [0.0, 0.0, -1.3]           # estimate: 13x
@@ -204,7 +206,11 @@ devices:
     overload_factor: 1.0
     overload_time_s: 0.1
     stream_timeout_s: 0.05
-    homing_speed_m_per_s: 0.02        # estimate: well below leg_max_speed_m_per_s = 0.15
+    # estimate: measured on the plant (seeds 1-3): a leg whose zero offset puts it on the hard
+    # stop stops there within a servo step, and the 2250 kg platform's reaction on it reached
+    # 70 kN at 0.02 m/s (above leg_max_force_N, the leg trips), 40 kN at 0.01 m/s and 20 kN at
+    # 0.005 m/s, no more than the legs carry otherwise. Homing from mid-stroke takes 330 s.
+    homing_speed_m_per_s: 0.005
     address: "192.168.10.20"          # hardware only: placeholder
     port: 5001                        # hardware only: placeholder
   pose_tracker:
