@@ -10,10 +10,17 @@
 # numbers within the allowed ranges.
 #
 # Geometry check behind the tower height: reflector centre of curvature C = (0, 0, 300) with
-# the dish bottom at ground level, focal sphere radius R - F = 0.534 x 300 = 160.2 m, so the
-# feed is at z = 139.8 m at zenith and at z = 300 - 160.2 cos 40° = 177.3 m (rim radius
-# 160.2 sin 40° = 103.0 m) at the 40° limit. The cabin frame sits 8.19 m above the feed (the
-# Stewart home, scaled) and the high anchors 3.9 m above that: about 189.4 m.
+# the dish bottom at ground level, focal sphere radius R - F = 0.5389 x 300 = 161.7 m, so the
+# feed is at z = 138.3 m at zenith and at z = 300 - 161.7 cos 40° = 176.2 m (rim radius
+# 161.7 sin 40° = 103.9 m) at the 40° limit. The cabin frame sits 8.19 m above the feed (the
+# Stewart home, scaled) and the high anchors 3.9 m above that: about 188.3 m.
+#
+# Checked against FAST's published figures (issue 11): cabin about 30 t (cabin.mass_kg +
+# stewart.total_mass_kg = 23 + 7 t), six towers on a 600 m circle, focal ratio 0.4611 R with
+# R = 300 m, cabin 13 m, cable-robot tilt 0-14° of the 40° (planner.cabin_tilt_fraction). The
+# 500 m aperture has no key (the dish's rim does not enter the feed support). The A-B rotator
+# (0-26.4°) is not modelled apart: the Stewart platform takes the feed's tilt beyond the
+# cabin's, and its limits below are estimates (FAST's cabin Stewart figures are not at hand).
 
 name: fast-full
 gravity_m_s2: 9.80665  # standard gravity
@@ -27,7 +34,9 @@ towers:
   first_azimuth_deg: 0.0    # convention (DESIGN §2): global X towards tower 1
 
 cable:
-  radius_m: 0.023  # estimate: ~46 mm steel strand bundle
+  # estimate: FAST's support cables are reported as 46-48 mm steel ropes (issue 11's check
+  # list; DESIGN §1 counts the cable size among the unpublished figures): the low end.
+  radius_m: 0.023
   # estimate: 46 mm spiral strand, ~77 % metallic fill at 7850 kg/m^3 on pi r^2 = 1.66e-3 m^2.
   mass_per_length_kg_per_m: 10.0
   # estimate: same rule as the 50 m model, rope modulus 100 GPa on pi r^2.
@@ -112,7 +121,9 @@ tracker:
 
 reflector:
   radius_m: 300.0               # published: R = 300 m
-  focal_ratio: 0.466            # published: F ≈ 0.466 R (focal length ~140 m)
+  # published: focal length 0.4611 R = 138.3 m (FAST's focal ratio, as issue 11 quotes it;
+  # Nan et al. 2011, IJMPD 20, 989); DESIGN §1 rounds it to 0.466.
+  focal_ratio: 0.4611
   centre_m: [0.0, 0.0, 300.0]   # estimate: dish bottom at ground level, C at R above it
   max_zenith_deg: 40.0          # published: zenith-angle limit
 
