@@ -147,8 +147,10 @@ TEST(SimStewartController, HomingSetsTheZeroAtTheRetractedEnd) {
     EXPECT_TRUE(f.axisFaults[0] & devices::axis_fault::kNotHomed);
     const double start = w.world.timeS();
     w.homeLegs();
-    // From mid-stroke (0.5271 m) to 0.4001 m at 20 mm/s: 6.35 s, plus settling.
-    EXPECT_NEAR(w.world.timeS() - start, 0.127 / 0.02, 0.2);
+    // From mid-stroke (0.5271 m) to 0.4001 m at 20 mm/s: 6.35 s, plus the rest before and
+    // the rest at the end (kHomingSettleS each, several leg-servo periods): 7.35 s measured.
+    EXPECT_NEAR(w.world.timeS() - start, 0.127 / 0.02 + 2.0 * SimStewartController::kHomingSettleS,
+                0.2);
     ASSERT_TRUE(w.legs().read(f).ok());
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
