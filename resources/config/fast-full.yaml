@@ -159,9 +159,9 @@ supervision:
   tracker_max_deviation_rad: 0.1
   # estimate: the wind moves the full-scale cabin against its encoder-predicted place by
   # decimetres (the cable system alone errs by about 100 mm, published): measured on the plant
-  # over an hour's track of 3C 286 after a 27 m slew, the largest change within 5 s is 11 mm
-  # in 4 m/s wind and 55 mm in 8 m/s (the site's maximum). 20 mm/s (100 mm in 5 s) clears
-  # that; the 50 m model's 0.5 mm/s scaled by 10 (25 mm) stopped the 8 m/s case at once.
+  # over an hour's track of 3C 286 after a 27 m slew (seeds 1-3), the largest change within
+  # 5 s is 11-13 mm in 4 m/s wind and 53-66 mm in 8 m/s (the site's maximum). 20 mm/s (100 mm
+  # in 5 s) clears that; the 50 m model's 0.5 mm/s scaled by 10 (25 mm) stopped 8 m/s at once.
   tracker_max_deviation_rate_m_per_s: 0.02
   tracker_deviation_window_s: 5.0
 
