@@ -321,8 +321,8 @@ TEST(ShippedConfig, FastFullCarriesThePublishedFigures) {
     EXPECT_EQ(c.towers.circleDiameterM, 600.0);
     EXPECT_GT(c.towers.heightM, 100.0);
     EXPECT_EQ(c.reflector.radiusM, 300.0);
-    EXPECT_EQ(c.reflector.focalRatio, 0.466);
-    EXPECT_NEAR(c.reflector.focalRadiusM(), 160.2, 1e-9);  // 300 x (1 - 0.466)
+    EXPECT_EQ(c.reflector.focalRatio, 0.4611);              // FAST's published f = 0.4611 R
+    EXPECT_NEAR(c.reflector.focalRadiusM(), 161.67, 1e-9);  // 300 x (1 - 0.4611)
     EXPECT_EQ(c.reflector.maxZenithDeg, 40.0);
     EXPECT_EQ(c.cabin.diameterM, 13.0);
     EXPECT_NEAR(c.suspendedMassKg(), 30000.0, 3000.0);  // "about 30 t"
@@ -342,9 +342,9 @@ TEST(ShippedConfig, FastFullIsTheFiftyMetreLayoutScaledUp) {
     }
     EXPECT_NEAR(homeLegLengthM(full.stewart), (full.stewart.legMinM + full.stewart.legMaxM) / 2,
                 2e-5);
-    // Highest feed position at the 40 deg limit: 300 - 160.2 cos 40 = 177.28 m; the cabin
+    // Highest feed position at the 40 deg limit: 300 - 161.67 cos 40 = 176.15 m; the cabin
     // frame is 8.19 m above the feed and the high anchors 3.9 m above that.
-    const double feedTopM = 300.0 - 160.2 * std::cos(degToRad(40.0));
+    const double feedTopM = 300.0 - full.reflector.focalRadiusM() * std::cos(degToRad(40.0));
     EXPECT_GT(full.towers.heightM, feedTopM + 8.19 + 3.9 + 20.0);
     // The winch holds T_max: 2400 N·m x 500 / 1 m.
     EXPECT_LE(full.cable.maxTensionN, 1.2e6);
