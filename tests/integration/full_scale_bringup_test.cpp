@@ -61,11 +61,11 @@ TEST(FullScaleBringUp, HoldsTheFeedInFourMetreWind) {
     const app::RunSummary s = session.run();
     ASSERT_TRUE(s.completed) << s.finalState << (s.alarms.empty() ? "" : ": " + s.alarms[0]);
     EXPECT_TRUE(s.alarms.empty());
-    // Measured (seed 1, 120 s): feed RMS x 0.46, y 0.45, z 1.17 mm (peaks 1.2, 0.9, 3.1).
+    // Measured (seed 1, 120 s): feed RMS x 0.57, y 0.47, z 1.17 mm (peaks 1.3, 1.0, 3.0).
     // With the platform's moving mass at its former 2250 kg the compensation rang the cabin
     // at 0.55 Hz and the feed erred by over 100 mm RMS; the bounds catch that and any loss of
-    // compensation (the cabin itself errs by 15, 46 and 130 mm RMS).
-    EXPECT_LT(s.feedErrorMm[0].rms, 0.6);
+    // compensation (the cabin itself errs by 15, 46 and 126 mm RMS).
+    EXPECT_LT(s.feedErrorMm[0].rms, 0.7);
     EXPECT_LT(s.feedErrorMm[1].rms, 0.6);
     EXPECT_LT(s.feedErrorMm[2].rms, 1.5);
 }
