@@ -10,10 +10,17 @@
 # numbers within the allowed ranges.
 #
 # Geometry check behind the tower height: reflector centre of curvature C = (0, 0, 300) with
-# the dish bottom at ground level, focal sphere radius R - F = 0.534 x 300 = 160.2 m, so the
-# feed is at z = 139.8 m at zenith and at z = 300 - 160.2 cos 40° = 177.3 m (rim radius
-# 160.2 sin 40° = 103.0 m) at the 40° limit. The cabin frame sits 8.19 m above the feed (the
-# Stewart home, scaled) and the high anchors 3.9 m above that: about 189.4 m.
+# the dish bottom at ground level, focal sphere radius R - F = 0.5389 x 300 = 161.7 m, so the
+# feed is at z = 138.3 m at zenith and at z = 300 - 161.7 cos 40° = 176.2 m (rim radius
+# 161.7 sin 40° = 103.9 m) at the 40° limit. The cabin frame sits 8.19 m above the feed (the
+# Stewart home, scaled) and the high anchors 3.9 m above that: about 188.3 m.
+#
+# Checked against FAST's published figures (issue 11): cabin about 30 t (cabin.mass_kg +
+# stewart.total_mass_kg = 23 + 7 t), six towers on a 600 m circle, focal ratio 0.4611 R with
+# R = 300 m, cabin 13 m, cable-robot tilt 0-14° of the 40° (planner.cabin_tilt_fraction). The
+# 500 m aperture has no key (the dish's rim does not enter the feed support). The A-B rotator
+# (0-26.4°) is not modelled apart: the Stewart platform takes the feed's tilt beyond the
+# cabin's, and its limits below are estimates (FAST's cabin Stewart figures are not at hand).
 
 name: fast-full
 gravity_m_s2: 9.80665  # standard gravity
@@ -27,7 +34,9 @@ towers:
   first_azimuth_deg: 0.0    # convention (DESIGN §2): global X towards tower 1
 
 cable:
-  radius_m: 0.023  # estimate: ~46 mm steel strand bundle
+  # estimate: FAST's support cables are reported as 46-48 mm steel ropes (issue 11's check
+  # list; DESIGN §1 counts the cable size among the unpublished figures): the low end.
+  radius_m: 0.023
   # estimate: 46 mm spiral strand, ~77 % metallic fill at 7850 kg/m^3 on pi r^2 = 1.66e-3 m^2.
   mass_per_length_kg_per_m: 10.0
   # estimate: same rule as the 50 m model, rope modulus 100 GPa on pi r^2.
@@ -60,9 +69,11 @@ cabin:
 # masses, forces and speeds chosen for a 7 t platform rather than scaled.
 stewart:
   total_mass_kg: 7000.0                   # estimate: see cabin.mass_kg
-  moving_mass_kg: 2250.0                  # estimate: the 50 m model's share (12 / 37.3)
-  # estimate: the 50 m model's (0.3, 0.3, 0.5) scaled by mass x length^2 = 187.5 x 169.
-  moving_inertia_kg_m2: [9500.0, 9500.0, 15800.0]
+  # estimate: the 50 m model's share of the platform's mass, 2.5 of 37.3 kg, x 187.5
+  # (7000 / 37.3); was 2250 kg from that model's former 12 kg.
+  moving_mass_kg: 469.0
+  # estimate: the 50 m model's (0.015, 0.015, 0.025) scaled by mass x length^2 = 187.5 x 169.
+  moving_inertia_kg_m2: [475.0, 475.0, 792.0]
   moving_cog_m: [0.0, 0.0, -0.65]         # estimate: 13x
   leg_mass_kg: 700.0                      # estimate: 6 legs + moving part within the 7 t
   fixed_cog_m: [0.0, 0.0, -1.3]           # estimate: 13x
@@ -110,7 +121,9 @@ tracker:
 
 reflector:
   radius_m: 300.0               # published: R = 300 m
-  focal_ratio: 0.466            # published: F ≈ 0.466 R (focal length ~140 m)
+  # published: focal length 0.4611 R = 138.3 m (FAST's focal ratio, as issue 11 quotes it;
+  # Nan et al. 2011, IJMPD 20, 989); DESIGN §1 rounds it to 0.466.
+  focal_ratio: 0.4611
   centre_m: [0.0, 0.0, 300.0]   # estimate: dish bottom at ground level, C at R above it
   max_zenith_deg: 40.0          # published: zenith-angle limit
 
@@ -144,8 +157,12 @@ supervision:
   # takes out the rest.
   tracker_max_deviation_m: 0.5
   tracker_max_deviation_rad: 0.1
-  # estimate: 10 x the 50 m model's allowance, for 10 x the size.
-  tracker_max_deviation_rate_m_per_s: 0.005
+  # estimate: the wind moves the full-scale cabin against its encoder-predicted place by
+  # decimetres (the cable system alone errs by about 100 mm, published): measured on the plant
+  # over an hour's track of 3C 286 after a 27 m slew (seeds 1-3), the largest change within
+  # 5 s is 11-13 mm in 4 m/s wind and 53-66 mm in 8 m/s (the site's maximum). 20 mm/s (100 mm
+  # in 5 s) clears that; the 50 m model's 0.5 mm/s scaled by 10 (25 mm) stopped 8 m/s at once.
+  tracker_max_deviation_rate_m_per_s: 0.02
   tracker_deviation_window_s: 5.0
 
 # Optional section: the sky model (see fast50m.yaml for the meaning of each field).
@@ -204,7 +221,11 @@ devices:
     overload_factor: 1.0
     overload_time_s: 0.1
     stream_timeout_s: 0.05
-    homing_speed_m_per_s: 0.02        # estimate: well below leg_max_speed_m_per_s = 0.15
+    # estimate: measured on the plant (seeds 1-3): a leg whose zero offset puts it on the hard
+    # stop stops there within a servo step, and the 2250 kg platform's reaction on it reached
+    # 70 kN at 0.02 m/s (above leg_max_force_N, the leg trips), 40 kN at 0.01 m/s and 20 kN at
+    # 0.005 m/s, no more than the legs carry otherwise. Homing from mid-stroke takes 330 s.
+    homing_speed_m_per_s: 0.005
     address: "192.168.10.20"          # hardware only: placeholder
     port: 5001                        # hardware only: placeholder
   pose_tracker:
