@@ -1,5 +1,7 @@
 #include "app/m3ctl/RunOutputs.hpp"
 
+#include <cmath>
+
 #include "app/plots/PngPlot.hpp"
 
 namespace m3::cli {
@@ -67,50 +69,183 @@ StopOnSignals::~StopOnSignals() {
     for (int k = 0; k < 2; ++k) ::sigaction(kStopSignals[k], &previous_[k], nullptr);
 }
 
-Json axesJson(const std::array<app::AxisStats, 3>& a) {
+Json axesJson(const std::array<app::AxisStats, 3>& a, bool withMean) {
     Json j;
     const char* names[] = {"x", "y", "z"};
-    for (int k = 0; k < 3; ++k) j[names[k]] = {{"rms", a[k].rms}, {"peak", a[k].peak}};
+    for (int k = 0; k < 3; ++k) {
+        j[names[k]] = {{"rms", a[k].rms}, {"peak", a[k].peak}};
+        if (withMean) j[names[k]]["mean"] = a[k].mean;
+    }
     return j;
 }
 
-Json summaryJson(const app::RunSummary& r) {
-    return {{"scenario", r.scenario},
-            {"completed", r.completed},
-            {"stop_reason", r.stopReason.empty() ? Json(nullptr) : Json(r.stopReason)},
-            {"outer_loop", r.outerLoop},
-            {"ramp_s", r.rampS},
-            {"final_state", r.finalState},
-            {"samples", r.samples},
-            {"cabin_error_mm", r.samples > 0 ? axesJson(r.cabinErrorMm) : Json(nullptr)},
-            {"feed_error_mm", r.samples > 0 ? axesJson(r.feedErrorMm) : Json(nullptr)},
+namespace {
+
+Json orNull(bool have, Json value) {
+    return have ? std::move(value) : Json(nullptr);
+}
+
+Json timeOrNull(double t) {
+    return std::isfinite(t) ? Json(t) : Json(nullptr);
+}
+
+Json spanJson(const app::WindowSpan& span, std::vector<std::string> phases, std::string what) {
+    return {{"phases", std::move(phases)},
+            {"what", std::move(what)},
+            {"samples", span.samples},
+            {"from_s", timeOrNull(span.fromS)},
+            {"to_s", timeOrNull(span.toS)}};
+}
+
+Json windowsJson(const app::RunSummary& r) {
+    const std::vector<std::string> started = {"preadjusting", "tracking", "holding"};
+    Json loop = spanJson({}, started,
+                         "the real-time loop's timed cycles (--real-time only), from start on");
+    loop["samples"] = r.loopTiming.cycles;
+    Json trackingJson = spanJson(r.tracking.span, {"tracking"},
+                                 "every cycle the supervisor tracked (an observation: its "
+                                 "observing spans only)");
+    trackingJson["paper_samples"] = r.tracking.paperSamples;
+    Json preadjustingJson =
+        spanJson(r.preadjusting.span, {"preadjusting"}, "every cycle of the preadjustment");
+    preadjustingJson["paper_samples"] = r.preadjusting.paperSamples;
+    return {
+        {"tracking", trackingJson},
+        {"preadjusting", preadjustingJson},
+        {"started", spanJson(r.started, started,
+                             "every cycle from the first that preadjusted, tracked or held on")},
+        {"first_20s", spanJson(r.first20s, started, "the started cycles within 20 s of the first")},
+        {"tracking_first_20s", spanJson(r.trackingFirst20s, {"tracking"},
+                                        "the tracking cycles within 20 s of the start")},
+        {"tracking_after_20s",
+         spanJson(r.trackingAfter20s, {"tracking"}, "the tracking cycles later than that")},
+        {"real_time_loop", loop},
+        {"whole_run",
+         {{"phases", "all"},
+          {"what", "the whole run, bring-up included"},
+          {"from_s", 0.0},
+          {"to_s", r.simTimeS}}},
+    };
+}
+
+// Each figure's window (a key of "windows").
+Json figureWindowsJson() {
+    Json j;
+    for (const char* k : {"samples", "cabin_error_mm", "feed_error_mm", "feed_error_paper_mm",
+                          "feed_orientation_error_arcmin", "cabin_vibration_mm",
+                          "cabin_error_reduction_percent", "cabin_error_reduction_by_axis_percent"})
+        j[k] = "tracking";
+    j["preadjustment"] = "preadjusting";
+    for (const char* k : {"loop_us", "max_feed_step_mm", "tracker_deviation_max_mm",
+                          "tracker_deviation_change_max_mm"})
+        j[k] = "started";
+    j["cabin_peak_to_peak_first_20s_mm"] = "first_20s";
+    j["feed_peak_initial_mm"] = "tracking_first_20s";
+    j["feed_peak_steady_mm"] = "tracking_after_20s";
+    j["loop_timing"] = "real_time_loop";
+    for (const char* k : {"waits", "planner_ms", "alarms", "sim_time_s", "wall_s"})
+        j[k] = "whole_run";
+    return j;
+}
+
+Json reductionByAxisJson(const app::WindowFigures& f) {
+    const char* names[] = {"x", "y", "z"};
+    Json j;
+    int worst = -1;
+    for (int a = 0; a < 3; ++a) {
+        j[names[a]] = f.reductionPercent[a] ? Json(*f.reductionPercent[a]) : Json(nullptr);
+        if (f.reductionPercent[a] &&
+            (worst < 0 || *f.reductionPercent[a] < *f.reductionPercent[worst]))
+            worst = a;
+    }
+    j["worst"] = worst < 0 ? Json(nullptr) : Json(*f.reductionPercent[worst]);
+    j["worst_axis"] = worst < 0 ? Json(nullptr) : Json(names[worst]);
+    return j;
+}
+
+Json vibrationJson(const app::RunSummary& r) {
+    const auto& v = r.tracking.cabinVibration;
+    if (r.tracking.span.samples == 0) return nullptr;
+    const char* names[] = {"x", "y", "z"};
+    Json j;
+    for (int a = 0; a < 3; ++a)
+        j[names[a]] = {{"rms", 1e3 * v[a].rmsAboutMean},
+                       {"dominant_hz", v[a].dominantHz ? Json(*v[a].dominantHz) : Json(nullptr)}};
+    j["frequency_resolution_hz"] = v[0].dominantHz ? Json(v[0].resolutionHz) : Json(nullptr);
+    j["segment_s"] = v[0].dominantHz ? Json(v[0].segmentS) : Json(nullptr);
+    j["method"] =
+        "rms about the window's mean; dominant_hz: the largest bin of a Welch spectrum of the "
+        "cabin error (Hann window, 50 % overlap, each segment's straight line removed, DC "
+        "excluded); segments of up to 16384 cycles";
+    return j;
+}
+
+Json phaseErrorsJson(const app::WindowFigures& f) {
+    const bool have = f.span.samples > 0;
+    return {{"samples", f.span.samples},
+            {"cabin_error_mm", orNull(have, axesJson(f.cabinErrorMm, true))},
+            {"feed_error_mm", orNull(have, axesJson(f.feedErrorMm))},
+            {"feed_error_paper_mm", orNull(f.paperSamples > 0, axesJson(f.feedErrorPaperMm))},
             {"feed_orientation_error_arcmin",
-             r.samples > 0 ? Json{{"rms", r.feedOrientationErrorArcmin.rms},
-                                  {"peak", r.feedOrientationErrorArcmin.peak}}
-                           : Json(nullptr)},
-            {"cabin_error_reduction_percent",
-             r.samples > 0 ? Json(r.cabinReductionPercent) : Json(nullptr)},
-            {"waits", {{"count", r.waitCount}, {"total_s", r.waitTotalS}}},
-            {"planner_ms",
-             {{"median", r.plannerMsMedian}, {"p99", r.plannerMsP99}, {"max", r.plannerMsMax}}},
-            {"loop_us", {{"median", r.loopUsMedian}, {"p99", r.loopUsP99}, {"max", r.loopUsMax}}},
-            {"max_feed_step_mm", r.maxFeedStepMm},
-            {"cabin_peak_to_peak_first_20s_mm", r.cabinPeakToPeakFirst20sMm},
-            {"feed_peak_initial_mm", r.feedPeakInitialMm},
-            {"feed_peak_steady_mm", r.feedPeakSteadyMm},
-            {"tracker_deviation_max_mm", r.trackerDeviationMaxMm},
-            {"tracker_deviation_change_max_mm", r.trackerDeviationChangeMaxMm},
-            {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
-            {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
-            {"alarms", r.alarms},
-            {"loop_timing",
-             {{"cycles", r.loopTiming.cycles},
-              {"period_ms_median", r.loopTiming.periodMsMedian},
-              {"jitter_ms_p99", r.loopTiming.jitterMsP99},
-              {"jitter_ms_max", r.loopTiming.jitterMsMax},
-              {"overruns", r.loopTiming.overruns}}},
-            {"sim_time_s", r.simTimeS},
-            {"wall_s", r.wallS}};
+             orNull(have, Json{{"rms", f.feedOrientationErrorArcmin.rms},
+                               {"peak", f.feedOrientationErrorArcmin.peak}})}};
+}
+
+}  // namespace
+
+Json summaryJson(const app::RunSummary& r) {
+    const bool tracked = r.samples > 0;
+    const bool started = r.started.samples > 0;
+    const bool timed = r.loopTiming.cycles > 0;
+    const bool planned = r.plans > 0;
+    const app::WindowFigures& t = r.tracking;
+    return {
+        {"scenario", r.scenario},
+        {"completed", r.completed},
+        {"stop_reason", r.stopReason.empty() ? Json(nullptr) : Json(r.stopReason)},
+        {"outer_loop", r.outerLoop},
+        {"ramp_s", r.rampS},
+        {"final_state", r.finalState},
+        {"windows", windowsJson(r)},
+        {"figure_windows", figureWindowsJson()},
+        {"samples", r.samples},
+        {"cabin_error_mm", orNull(tracked, axesJson(r.cabinErrorMm, true))},
+        {"cabin_vibration_mm", vibrationJson(r)},
+        {"feed_error_mm", orNull(tracked, axesJson(r.feedErrorMm))},
+        {"feed_error_paper_mm", orNull(t.paperSamples > 0, axesJson(t.feedErrorPaperMm))},
+        {"feed_orientation_error_arcmin",
+         orNull(tracked, Json{{"rms", r.feedOrientationErrorArcmin.rms},
+                              {"peak", r.feedOrientationErrorArcmin.peak}})},
+        {"cabin_error_reduction_percent",
+         orNull(tracked && (t.reductionPercent[0] || t.reductionPercent[1]),
+                Json(r.cabinReductionPercent))},
+        {"cabin_error_reduction_by_axis_percent", orNull(tracked, reductionByAxisJson(t))},
+        {"preadjustment", phaseErrorsJson(r.preadjusting)},
+        {"waits", {{"count", r.waitCount}, {"total_s", r.waitTotalS}}},
+        {"planner_ms", orNull(planned, Json{{"median", r.plannerMsMedian},
+                                            {"p99", r.plannerMsP99},
+                                            {"max", r.plannerMsMax}})},
+        {"loop_us",
+         orNull(started,
+                Json{{"median", r.loopUsMedian}, {"p99", r.loopUsP99}, {"max", r.loopUsMax}})},
+        {"max_feed_step_mm", orNull(r.started.samples > 1, Json(r.maxFeedStepMm))},
+        {"cabin_peak_to_peak_first_20s_mm",
+         orNull(r.first20s.samples > 0, Json(r.cabinPeakToPeakFirst20sMm))},
+        {"feed_peak_initial_mm", orNull(r.trackingFirst20s.samples > 0, Json(r.feedPeakInitialMm))},
+        {"feed_peak_steady_mm", orNull(r.trackingAfter20s.samples > 0, Json(r.feedPeakSteadyMm))},
+        {"tracker_deviation_max_mm", orNull(started, Json(r.trackerDeviationMaxMm))},
+        {"tracker_deviation_change_max_mm", orNull(started, Json(r.trackerDeviationChangeMaxMm))},
+        {"preadjust_from", poseToJsonDeg(r.preadjustFrom)},
+        {"preadjust_to", poseToJsonDeg(r.preadjustTo)},
+        {"alarms", r.alarms},
+        {"loop_timing",
+         {{"cycles", r.loopTiming.cycles},
+          {"period_ms_median", orNull(timed, Json(r.loopTiming.periodMsMedian))},
+          {"jitter_ms_p99", orNull(timed, Json(r.loopTiming.jitterMsP99))},
+          {"jitter_ms_max", orNull(timed, Json(r.loopTiming.jitterMsMax))},
+          {"overruns", orNull(timed, Json(r.loopTiming.overruns))}}},
+        {"sim_time_s", r.simTimeS},
+        {"wall_s", r.wallS}};
 }
 
 void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,

@@ -43,8 +43,10 @@ class StopOnSignals {
     struct sigaction previous_[2]{};
 };
 
-Json axesJson(const std::array<app::AxisStats, 3>& a);
-/// The run's summary; the error figures are null for a run that tracked no sample.
+/// rms and peak per axis (and the signed mean with `withMean`).
+Json axesJson(const std::array<app::AxisStats, 3>& a, bool withMean = false);
+/// The run's summary: every figure names its window ("figure_windows" into "windows") and is
+/// null when its window holds no sample.
 Json summaryJson(const app::RunSummary& r);
 /// Figs. 6-7 of `r` (cables_theta.png, errors.png); Fig. 8 (preadjustment.png) when both
 /// preadjustment variants were run.

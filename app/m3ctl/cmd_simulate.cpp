@@ -124,8 +124,10 @@ void addSimulateCommand(CLI::App& app, Context& context) {
             other = std::make_unique<app::RunSummary>(otherSession.run());
         }
         Json json = summaryJson(summary);
+        // The rate the record's full-rate streams were kept at: every cycle unless asked.
         json["record_rate_hz"] =
-            options.recordRateHz > 0.0 ? Json(options.recordRateHz) : Json(nullptr);
+            options.recordRateHz > 0.0 ? options.recordRateHz : summary.sampleRateHz;
+        json["record_every_cycle"] = !(options.recordRateHz > 0.0);
         json["record_bytes"] = std::filesystem::file_size(out->staged("run.sqlite"));
         if (other) json["other_preadjust_variant"] = summaryJson(*other);
         requireFiniteResult(json);  // before anything is written

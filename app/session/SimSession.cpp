@@ -10,6 +10,7 @@
 
 #include "core/feed/CabinTarget.hpp"
 #include "core/planner/ThetaPlanner.hpp"
+#include "core/records/FigureStatistics.hpp"
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/trajectory/ArcFeedPath.hpp"
 #include "core/trajectory/CabinStart.hpp"
@@ -30,14 +31,6 @@ constexpr double kSeriesPeriodS = 0.1;
 constexpr double kInitialPhaseS = 20.0;
 // Real-time pacing: the last part of each wait before a cycle is spent spinning.
 constexpr std::chrono::microseconds kRealTimeSpin{300};
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0.0;
-    const auto k =
-        static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-    return v[k];
-}
 
 }  // namespace
 
@@ -81,7 +74,11 @@ SimSession::SimSession(const Config& config, const sim::SimSettings& settings,
                                      ": implementation 'hardware' is not available in this build "
                                      "(simulator only); the simulated session cannot drive it");
     settings_.seed = options.seed;
-    settings_.plant.wind.meanSpeedMPerS = options.hasWind ? options.windMPerS : kPaperWindMPerS;
+    // The configuration's wind as given; the paper's scenarios are run in the paper's wind.
+    if (options.hasWind)
+        settings_.plant.wind.meanSpeedMPerS = options.windMPerS;
+    else if (options.scenario == Scenario::PaperArc || options.scenario == Scenario::PaperLine)
+        settings_.plant.wind.meanSpeedMPerS = kPaperWindMPerS;
     plant_ = std::make_unique<sim::Plant>(
         sim::PlantParameters::draw(config_, settings_.plant, settings_.seed));
     const double stepS = settings_.plant.timing.stepS;
@@ -376,11 +373,20 @@ void SimSession::collect() {
         recorder_->record(c);
     }
 
+    // The paper's "measured cabin": the newest locked tracker sample as received.
+    if (s.haveTrackerSample && s.trackerSample.lock == devices::TrackerLock::Locked &&
+        s.trackerSample.positionM.allFinite()) {
+        measuredCabin_.linear() = s.trackerSample.rotation;
+        measuredCabin_.translation() = s.trackerSample.positionM;
+        haveMeasuredCabin_ = true;
+    }
+
     const bool tracking = s.state == SupervisorState::Tracking;
-    const bool started =
-        s.state == SupervisorState::Preadjusting || tracking || s.state == SupervisorState::Holding;
+    const bool preadjusting = s.state == SupervisorState::Preadjusting;
+    const bool started = preadjusting || tracking || s.state == SupervisorState::Holding;
     if (started && startS_ < 0.0) startS_ = now;
     if (!started) return;
+    started_.add(now);
     loopUs_.push_back(s.loopUs);
     trackerDeviationMax_ = std::max(trackerDeviationMax_, s.trackerDeviationM);
     trackerDeviationChangeMax_ = std::max(trackerDeviationChangeMax_, s.trackerDeviationChangeM);
@@ -392,6 +398,21 @@ void SimSession::collect() {
     const Vec3 feedError = feedTrue.translation() - s.desiredFeed.positionM;
     const double orientationError =
         std::acos(std::clamp(feedTrue.linear().col(2).dot(s.desiredFeed.axis), -1.0, 1.0));
+    // The paper's measure of the feed error: the measured cabin and the legs' forward
+    // kinematics from their encoders on the controller's nominal geometry.
+    bool havePaper = false;
+    Vec3 feedErrorPaper = Vec3::Zero();
+    if (haveMeasuredCabin_ && (tracking || preadjusting)) {
+        const StewartFkResult fk =
+            forwardKinematics(controller_->stewart(), s.measuredLegsM, s.platformPose, 1e-9);
+        if (fk.status == StewartFkResult::Status::Ok) {
+            Transform base = Transform::Identity();
+            base.translation() = config_.stewart.baseOriginInCabinM;
+            feedErrorPaper = (measuredCabin_ * base * poseToTransform(fk.pose)).translation() -
+                             s.desiredFeed.positionM;
+            havePaper = true;
+        }
+    }
 
     if (havePreviousFeed_)
         maxFeedStepM_ = std::max(maxFeedStepM_, (s.desiredFeed.positionM - previousFeed_).norm());
@@ -405,20 +426,23 @@ void SimSession::collect() {
             cabinMax20_[a] = have20_ ? std::max(cabinMax20_[a], cabinError[a]) : cabinError[a];
         }
         have20_ = true;
+        first20s_.add(now);
+    }
+    if (preadjusting) {
+        preadjusting_.add(now, cabinError, feedError, orientationError);
+        if (havePaper) preadjusting_.addPaper(feedErrorPaper);
     }
     if (tracking && statisticsGate_) {
-        ++samples_;
-        for (int a = 0; a < 3; ++a) {
-            cabinSq_[a] += cabinError[a] * cabinError[a];
-            feedSq_[a] += feedError[a] * feedError[a];
-            cabinPeak_[a] = std::max(cabinPeak_[a], std::abs(cabinError[a]));
-            feedPeak_[a] = std::max(feedPeak_[a], std::abs(feedError[a]));
-        }
-        orientationSq_ += orientationError * orientationError;
-        orientationPeak_ = std::max(orientationPeak_, orientationError);
+        tracking_.add(now, cabinError, feedError, orientationError);
+        if (havePaper) tracking_.addPaper(feedErrorPaper);
         const double worstFeed = feedError.cwiseAbs().maxCoeff();
-        (sinceStart <= kInitialPhaseS ? feedPeakInitial_ : feedPeakSteady_) =
-            std::max(sinceStart <= kInitialPhaseS ? feedPeakInitial_ : feedPeakSteady_, worstFeed);
+        if (sinceStart <= kInitialPhaseS) {
+            feedPeakInitial_ = std::max(feedPeakInitial_, worstFeed);
+            trackingFirst20s_.add(now);
+        } else {
+            feedPeakSteady_ = std::max(feedPeakSteady_, worstFeed);
+            trackingAfter20s_.add(now);
+        }
     }
 
     if (recorder_) {
@@ -468,27 +492,26 @@ RunSummary SimSession::summarise(double wallS) {
     r.rampS = options_.rampS;
     r.finalState = toString(controller_->supervisor().state());
     r.alarms = alarms_;
-    r.samples = samples_;
-    const double n = static_cast<double>(std::max<std::int64_t>(1, samples_));
-    for (int a = 0; a < 3; ++a) {
-        r.cabinErrorMm[a] = {1e3 * std::sqrt(cabinSq_[a] / n), 1e3 * cabinPeak_[a]};
-        r.feedErrorMm[a] = {1e3 * std::sqrt(feedSq_[a] / n), 1e3 * feedPeak_[a]};
-    }
-    const double arcmin = radToDeg(1.0) * 60.0;
-    r.feedOrientationErrorArcmin = {arcmin * std::sqrt(orientationSq_ / n),
-                                    arcmin * orientationPeak_};
-    double reduction = 100.0;
-    for (int a = 0; a < 2; ++a)
-        if (cabinPeak_[a] > 0.0)
-            reduction = std::min(reduction, 100.0 * (1.0 - feedPeak_[a] / cabinPeak_[a]));
-    r.cabinReductionPercent = reduction;
+    r.sampleRateHz = 1.0 / controlPeriodS_;
+    r.tracking = tracking_.figures(r.sampleRateHz);
+    r.preadjusting = preadjusting_.figures(r.sampleRateHz);
+    r.started = started_;
+    r.first20s = first20s_;
+    r.trackingFirst20s = trackingFirst20s_;
+    r.trackingAfter20s = trackingAfter20s_;
+    r.samples = r.tracking.span.samples;
+    r.cabinErrorMm = r.tracking.cabinErrorMm;
+    r.feedErrorMm = r.tracking.feedErrorMm;
+    r.feedOrientationErrorArcmin = r.tracking.feedOrientationErrorArcmin;
+    r.cabinReductionPercent = r.tracking.reductionHorizontalPercent;
+    r.plans = static_cast<int>(planMs_.size());
     r.waitCount = lastSync_.waitCount;
     r.waitTotalS = lastSync_.totalWaitS;
-    r.plannerMsMedian = percentile(planMs_, 0.5);
-    r.plannerMsP99 = percentile(planMs_, 0.99);
+    r.plannerMsMedian = records::percentile(planMs_, 0.5).value_or(0.0);
+    r.plannerMsP99 = records::percentile(planMs_, 0.99).value_or(0.0);
     r.plannerMsMax = planMs_.empty() ? 0.0 : *std::max_element(planMs_.begin(), planMs_.end());
-    r.loopUsMedian = percentile(loopUs_, 0.5);
-    r.loopUsP99 = percentile(loopUs_, 0.99);
+    r.loopUsMedian = records::percentile(loopUs_, 0.5).value_or(0.0);
+    r.loopUsP99 = records::percentile(loopUs_, 0.99).value_or(0.0);
     r.loopUsMax = loopUs_.empty() ? 0.0 : *std::max_element(loopUs_.begin(), loopUs_.end());
     r.simTimeS = clock_.nowS();
     r.wallS = wallS;
@@ -508,8 +531,8 @@ RunSummary SimSession::summarise(double wallS) {
         jitter.reserve(wallPeriodsS_.size());
         for (double p : wallPeriodsS_) jitter.push_back(std::abs(p - controlPeriodS_));
         r.loopTiming.cycles = static_cast<int>(wallPeriodsS_.size());
-        r.loopTiming.periodMsMedian = 1e3 * percentile(wallPeriodsS_, 0.5);
-        r.loopTiming.jitterMsP99 = 1e3 * percentile(jitter, 0.99);
+        r.loopTiming.periodMsMedian = 1e3 * *records::percentile(wallPeriodsS_, 0.5);
+        r.loopTiming.jitterMsP99 = 1e3 * *records::percentile(jitter, 0.99);
         r.loopTiming.jitterMsMax = 1e3 * *std::max_element(jitter.begin(), jitter.end());
         r.loopTiming.overruns = overruns_;
     }

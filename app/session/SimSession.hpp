@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/session/ErrorWindow.hpp"
 #include "core/config/Config.hpp"
 #include "core/records/RunRecorder.hpp"
 #include "core/runtime/Clock.hpp"
@@ -55,18 +56,14 @@ struct ScenarioOptions {
     double heldRunEndS = 5.0;
 };
 
-/// The control loop's own timing in real-time mode (wall clock).
+/// The control loop's own timing in real-time mode (wall clock); its figures mean nothing
+/// when cycles is 0.
 struct LoopTiming {
     int cycles = 0;
     double periodMsMedian = 0.0;
     double jitterMsP99 = 0.0;  ///< |period - nominal| at the 99th percentile
     double jitterMsMax = 0.0;
     int overruns = 0;  ///< cycles that started later than one and a half periods
-};
-
-struct AxisStats {
-    double rms = 0.0;
-    double peak = 0.0;
 };
 
 /// Time series kept for the plots (decimated to about 10 Hz).
@@ -92,10 +89,21 @@ struct RunSummary {
     std::vector<std::string> alarms;  ///< every alarm's text, in order
     /// Cycles the error figures are taken over (tracking); 0: the figures mean nothing.
     std::int64_t samples = 0;
+    /// The windows (WindowSpan: count, first and last controller time). Tracking: the
+    /// supervisor tracking (and the statistics gate open); preadjusting: the preadjustment;
+    /// started: from the first cycle that preadjusted, tracked or held on (preadjusting,
+    /// tracking, holding); first20s: the started cycles within 20 s of the start; the
+    /// tracking ones within it and after it.
+    WindowFigures tracking;
+    WindowFigures preadjusting;
+    WindowSpan started, first20s, trackingFirst20s, trackingAfter20s;
+    /// The control period the cabin vibration's spectrum is sampled at.
+    double sampleRateHz = 0.0;
     std::array<AxisStats, 3> cabinErrorMm{};
     std::array<AxisStats, 3> feedErrorMm{};
     AxisStats feedOrientationErrorArcmin;
-    double cabinReductionPercent = 0.0;  ///< 1 - feed peak / cabin peak, worst axis
+    double cabinReductionPercent = 0.0;  ///< 1 - feed peak / cabin peak, worse of X and Y
+    int plans = 0;  ///< coarse plans received (the planner figures mean nothing without)
     int waitCount = 0;
     double waitTotalS = 0.0;
     double plannerMsMedian = 0.0, plannerMsP99 = 0.0, plannerMsMax = 0.0;
@@ -188,10 +196,11 @@ class SimSession {
     std::vector<std::string> alarms_;
     std::uint64_t lastAlarmSequence_ = 0;
     double startS_ = -1.0;
-    std::array<double, 3> cabinSq_{}, feedSq_{};
-    std::array<double, 3> cabinPeak_{}, feedPeak_{};
-    double orientationSq_ = 0.0, orientationPeak_ = 0.0;
-    std::int64_t samples_ = 0;
+    ErrorWindow tracking_{true};
+    ErrorWindow preadjusting_;
+    WindowSpan started_, first20s_, trackingFirst20s_, trackingAfter20s_;
+    bool haveMeasuredCabin_ = false;
+    Transform measuredCabin_ = Transform::Identity();  ///< the newest locked tracker sample
     std::array<double, 3> cabinMin20_{}, cabinMax20_{};
     bool have20_ = false;
     double feedPeakInitial_ = 0.0, feedPeakSteady_ = 0.0;

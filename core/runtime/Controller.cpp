@@ -895,6 +895,9 @@ void Controller::cycle() {
     snapshot_.arrivedIndex = arrivedIndex_;
     snapshot_.commandedCoarseIndex = commandedCoarse_;
     snapshot_.latestAlarmSequence = verdict.latestAlarmSequence;
+    snapshot_.haveTrackerSample = haveTrackerSample_;
+    snapshot_.trackerSample = trackerSample_;
+    snapshot_.measuredLegsM = measuredLegsM_;
     fillJogReadout(now);
     lastCycleS_ = now;
     firstCycle_ = false;

@@ -99,6 +99,11 @@ struct ControllerSnapshot {
     /// and its largest change within the window (0 while no window is full).
     double trackerDeviationM = 0.0;
     double trackerDeviationChangeM = 0.0;
+    /// The newest tracker sample as received (no prediction; the paper's "measured cabin") and
+    /// the legs' lengths from their encoders: what the paper's own feed measure combines.
+    bool haveTrackerSample = false;
+    devices::PoseSample trackerSample;
+    Vec6 measuredLegsM = Vec6::Zero();
     std::uint64_t latestAlarmSequence = 0;
     bool pathFinished = false;
     JogStatus jog;  ///< commissioning jogs (ControllerJog.cpp)

@@ -337,7 +337,11 @@ TEST(M3ctlRecords, RecordRateDecimatesTheFullRateTablesOnly) {
     ASSERT_EQ(a.code, 0) << a.err;
     ASSERT_EQ(b.code, 0) << b.err;
     expectWholeRecord(decimated);
-    EXPECT_TRUE(a.json()["record_rate_hz"].is_null());
+    // Every cycle: the control rate, the tracker's 330 Hz rounded to the plant's step (today
+    // 1 / 3 ms = 333.3 Hz).
+    EXPECT_TRUE(a.json()["record_every_cycle"].get<bool>());
+    EXPECT_NEAR(a.json()["record_rate_hz"].get<double>(), 330.0, 4.0);
+    EXPECT_FALSE(b.json()["record_every_cycle"].get<bool>());
     EXPECT_EQ(b.json()["record_rate_hz"], 10.0);
     const m3::records::RunReader f(full / "run.sqlite");
     const m3::records::RunReader d(decimated / "run.sqlite");
