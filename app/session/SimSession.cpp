@@ -581,6 +581,7 @@ RunSummary SimSession::run() {
         if (stopAsked()) return stopped();
         RunSummary failed = summarise(wall());
         failed.alarms.push_back(reason);
+        failed.stopReason = reason;
         return failed;
     }
     if (stopAsked()) return stopped();
@@ -608,6 +609,7 @@ RunSummary SimSession::run() {
     if (!started.accepted) {
         RunSummary failed = summarise(wall());
         failed.alarms.emplace_back(started.reason.c_str());
+        failed.stopReason = std::string("start refused: ") + started.reason.c_str();
         return failed;
     }
     const double limitS = options_.maxSimTimeS > 0.0

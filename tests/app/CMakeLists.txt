@@ -62,3 +62,14 @@ add_dependencies(m3ctl_observations_test m3ctl)
 gtest_discover_tests(m3ctl_observations_test TEST_PREFIX m3ctl_observations. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS app TIMEOUT 300
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# m3ctl montecarlo: the distribution against the runs' summaries, failures, a stop, refusals.
+add_executable(m3ctl_montecarlo_test m3ctl_montecarlo_test.cpp)
+target_link_libraries(m3ctl_montecarlo_test PRIVATE GTest::gtest GTest::gtest_main
+                                                    nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(m3ctl_montecarlo_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                         M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(m3ctl_montecarlo_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(m3ctl_montecarlo_test m3ctl)
+gtest_discover_tests(m3ctl_montecarlo_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app TIMEOUT 300
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
