@@ -48,4 +48,16 @@ inline std::optional<double> summaryValue(const nlohmann::json& summary, const s
     return node->get<double>();
 }
 
+/// The key is in summary.json (with a value or null).
+inline bool summaryHas(const nlohmann::json& summary, const std::string& key) {
+    const nlohmann::json* node = &summary;
+    std::stringstream parts(key);
+    std::string part;
+    while (std::getline(parts, part, '.')) {
+        if (!node->is_object() || !node->contains(part)) return false;
+        node = &(*node)[part];
+    }
+    return true;
+}
+
 }  // namespace m3::ui::test

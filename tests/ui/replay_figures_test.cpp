@@ -112,9 +112,83 @@ TEST(ReplayFigures, WhatTheRecordLacksIsUnavailableNeverZero) {
 TEST(ReplayFigures, NoTrackingLeavesTheErrorFiguresWithoutValue) {
     ReplaySeries s = madeUpRecord();
     s.phases.erase(s.phases.begin() + 2);  // never tracked
-    for (const ReplayFigure& f : computeReplayFigures(s))
-        if (f.key.find("error") != std::string::npos) {
+    for (const ReplayFigure& f : computeReplayFigures(s)) {
+        const bool preadjustment = f.key.rfind("preadjustment.", 0) == 0;
+        if (f.key.find("error") != std::string::npos && !preadjustment) {
             EXPECT_FALSE(f.value.has_value()) << f.key;
+            // A window without cycles, not something the record lacks.
+            if (f.key.find("paper") == std::string::npos) {
+                EXPECT_TRUE(f.unavailableReason.empty()) << f.key;
+            }
+        }
+        if (f.key.rfind("cabin_vibration_mm", 0) == 0 || f.key == "feed_peak_initial_mm" ||
+            f.key == "feed_peak_steady_mm") {
+            EXPECT_FALSE(f.value.has_value()) << f.key;
+        }
+        // Without the change to tracking the preadjustment runs on to 40 s: its own window
+        // has values (cabin x peak: the 200 mm at 30 s).
+        if (f.key == "preadjustment.cabin_error_mm.x.peak") {
+            EXPECT_NEAR(f.value.value_or(NAN), 200.0, 1e-9);
+        }
+    }
+}
+
+TEST(ReplayFigures, TheReductionPerAxisAndItsWorst) {
+    const auto figures = computeReplayFigures(madeUpRecord());
+    EXPECT_NEAR(valueOf(figures, "cabin_error_reduction_by_axis_percent.x"),
+                100.0 * (1.0 - 1.5 / 200.0), 1e-9);
+    EXPECT_NEAR(valueOf(figures, "cabin_error_reduction_by_axis_percent.y"), 50.0, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "cabin_error_reduction_by_axis_percent.z"), 10.0, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "cabin_error_reduction_by_axis_percent.worst"), 10.0, 1e-9);
+}
+
+TEST(ReplayFigures, ThePreadjustmentIsAWindowOfItsOwn) {
+    const auto figures = computeReplayFigures(madeUpRecord());
+    EXPECT_EQ(valueOf(figures, "preadjustment.samples"), 4.0);  // 10.0 ... 11.5 s
+    EXPECT_NEAR(valueOf(figures, "preadjustment.cabin_error_mm.x.mean"), 100.0, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "preadjustment.cabin_error_mm.y.mean"), 1.0, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "preadjustment.feed_error_mm.z.peak"), 0.5, 1e-9);
+    // The tracking's mean does not see the preadjustment's 100 mm.
+    const int n = 56;
+    EXPECT_NEAR(valueOf(figures, "cabin_error_mm.x.mean"), ((n - 1) * 2.0 + 200.0) / n, 1e-9);
+}
+
+TEST(ReplayFigures, TheCabinVibrationIsItsSpreadAboutTheMeanAndItsDominantFrequency) {
+    // Tracking at 100 Hz for 200 s: cabin x = 30 mm offset + 5 mm/min drift + 1 mm at 3.5 Hz
+    // + 0.3 mm at 0.7 Hz. The dominant frequency is the 3.5 Hz line, not the drift or DC.
+    ReplaySeries s;
+    s.phases = {{0.0, state(SupervisorState::Tracking), "tracking"}};
+    const double rateHz = 100.0;
+    double sq = 0.0;
+    std::vector<double> x;
+    for (int k = 0; k < 20000; ++k) {
+        const double t = k / rateHz;
+        s.errorTimeS.push_back(t);
+        const double v = 0.030 + 0.005 / 60.0 * t + 0.001 * std::sin(2.0 * M_PI * 3.5 * t) +
+                         0.0003 * std::sin(2.0 * M_PI * 0.7 * t);
+        x.push_back(v);
+        for (int a = 0; a < 3; ++a) {
+            s.cabinErrorM[a].push_back(a == 0 ? v : 0.0);
+            s.feedErrorM[a].push_back(0.0);
+        }
+        s.feedOrientationErrorRad.push_back(0.0);
+    }
+    double mean = 0.0;
+    for (double v : x) mean += v / static_cast<double>(x.size());
+    for (double v : x) sq += (v - mean) * (v - mean);
+    const auto figures = computeReplayFigures(s);
+    EXPECT_NEAR(valueOf(figures, "cabin_vibration_mm.x.rms"),
+                1e3 * std::sqrt(sq / static_cast<double>(x.size())), 1e-9);
+    // 16384-sample segments at 100 Hz: 0.0061 Hz bins; 3.5 Hz falls within half a bin.
+    const double resolution = valueOf(figures, "cabin_vibration_mm.frequency_resolution_hz");
+    EXPECT_NEAR(resolution, 100.0 / 16384.0, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "cabin_vibration_mm.segment_s"), 163.84, 1e-9);
+    EXPECT_NEAR(valueOf(figures, "cabin_vibration_mm.x.dominant_hz"), 3.5, 0.5 * resolution);
+    EXPECT_NEAR(valueOf(figures, "cabin_error_mm.x.mean"), 1e3 * mean, 1e-6);
+    // A still axis has no line to find: no dominant frequency (its spectrum is zero).
+    for (const ReplayFigure& f : figures)
+        if (f.key == "cabin_vibration_mm.y.dominant_hz") {
+            EXPECT_FALSE(f.value.has_value());
         }
 }
 

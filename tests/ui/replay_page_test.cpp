@@ -78,11 +78,18 @@ TEST_F(ReplayPageTest, TheFiguresTableShowsTheSummarysNumbers) {
         const ReplayFigure* figure = page.run()->figure(key);
         ASSERT_NE(figure, nullptr) << key;
         const std::optional<double> expected = test::summaryValue(summary, key);
-        ASSERT_TRUE(expected.has_value()) << key;
+        ASSERT_TRUE(test::summaryHas(summary, key)) << key;
         if (!figure->value) {
-            EXPECT_EQ(shown, QStringLiteral("unavailable")) << key;
+            // The record lacks it, or its window had no cycle (the summary's null).
+            EXPECT_EQ(shown, figure->unavailableReason.empty() ? QStringLiteral("none (no cycle)")
+                                                               : QStringLiteral("unavailable"))
+                << key;
+            if (figure->unavailableReason.empty()) {
+                EXPECT_FALSE(expected.has_value()) << key;
+            }
             continue;
         }
+        ASSERT_TRUE(expected.has_value()) << key;
         // The summary's number rounded as the table rounds; the full value behind the cell.
         EXPECT_EQ(shown.toStdString(), figureNumberText(*figure, *expected).toStdString()) << key;
         EXPECT_NEAR(table->item(row, 1)->data(Qt::UserRole).toDouble(), *expected,
@@ -92,7 +99,7 @@ TEST_F(ReplayPageTest, TheFiguresTableShowsTheSummarysNumbers) {
         EXPECT_FALSE(table->item(row, 3)->text().isEmpty()) << key;
         ++compared;
     }
-    EXPECT_GE(compared, 24);
+    EXPECT_GE(compared, 59);  // every figure the record holds (59 today)
     // For people: the page as it shows the record (build/test-artefacts/replay_page.png).
     page.resize(1280, 900);
     page.grab().save(QStringLiteral(M3_ARTEFACT_DIR "/replay_page.png"));

@@ -41,9 +41,12 @@ TEST_F(ReplayRunTest, FiguresEqualTheRunsSummary) {
     for (const ReplayFigure& f : run.figures()) {
         const std::optional<double> expected = test::summaryValue(summary, f.key);
         if (!f.value) {
-            // Unavailable only for what the summary has and the record lacks: never a 0.
-            EXPECT_FALSE(f.unavailableReason.empty()) << f.key;
-            EXPECT_TRUE(expected.has_value()) << f.key << " is not a summary figure";
+            ASSERT_TRUE(test::summaryHas(summary, f.key)) << f.key << " is not a summary figure";
+            // Unavailable for what the record lacks (with the reason), or without a value
+            // because its window holds no cycle: then the summary's is null too.
+            if (f.unavailableReason.empty()) {
+                EXPECT_FALSE(expected.has_value()) << f.key << ": the summary has a value";
+            }
             continue;
         }
         ASSERT_TRUE(expected.has_value()) << f.key << " is not in summary.json";
@@ -53,11 +56,14 @@ TEST_F(ReplayRunTest, FiguresEqualTheRunsSummary) {
             EXPECT_NEAR(*f.value, *expected, 1e-9 * std::max(1.0, std::abs(*expected))) << f.key;
         ++compared;
     }
-    EXPECT_GE(compared, 24);
+    EXPECT_GE(compared, 59);  // every figure the record holds (59 today)
     // The error figures the issue asks about are there, with values, over the tracking.
-    for (const char* key : {"cabin_error_mm.x.rms", "cabin_error_mm.y.peak", "feed_error_mm.z.rms",
-                            "feed_orientation_error_arcmin.peak", "cabin_error_reduction_percent",
-                            "feed_peak_initial_mm", "cabin_peak_to_peak_first_20s_mm"}) {
+    for (const char* key :
+         {"cabin_error_mm.x.rms", "cabin_error_mm.y.peak", "feed_error_mm.z.rms",
+          "feed_orientation_error_arcmin.peak", "cabin_error_reduction_percent",
+          "feed_peak_initial_mm", "cabin_peak_to_peak_first_20s_mm", "cabin_vibration_mm.z.rms",
+          "cabin_vibration_mm.z.dominant_hz", "cabin_error_reduction_by_axis_percent.z",
+          "preadjustment.feed_error_mm.y.peak"}) {
         const ReplayFigure* f = run.figure(key);
         ASSERT_NE(f, nullptr) << key;
         ASSERT_TRUE(f->value.has_value()) << key;

@@ -17,6 +17,10 @@ QString statName(const QString& stat) {
         return QCoreApplication::translate("ReplayFigureText", "99th percentile");
     if (stat == QLatin1String("max"))
         return QCoreApplication::translate("ReplayFigureText", "largest");
+    if (stat == QLatin1String("mean"))
+        return QCoreApplication::translate("ReplayFigureText", "mean");
+    if (stat == QLatin1String("dominant_hz"))
+        return QCoreApplication::translate("ReplayFigureText", "dominant frequency");
     return stat;
 }
 
@@ -31,6 +35,13 @@ QString span(const ReplayFigure& f) {
 }  // namespace
 
 QString figureLabel(const ReplayFigure& f) {
+    static const std::string kPreadjustment = "preadjustment.";
+    if (f.key.rfind(kPreadjustment, 0) == 0) {
+        ReplayFigure rest = f;
+        rest.key = f.key.substr(kPreadjustment.size());
+        return QCoreApplication::translate("ReplayFigureText", "Preadjustment: %1")
+            .arg(figureLabel(rest));
+    }
     const QString key = QString::fromStdString(f.key);
     const QStringList parts = key.split(QLatin1Char('.'));
     const QString head = parts.front();
@@ -42,6 +53,29 @@ QString figureLabel(const ReplayFigure& f) {
                 : QCoreApplication::translate("ReplayFigureText", "Feed position error %1, %2");
         return what.arg(parts.value(1).toUpper(), statName(last));
     }
+    if (head == QLatin1String("feed_error_paper_mm"))
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Feed position error, paper's measure %1, %2")
+            .arg(parts.value(1).toUpper(), statName(last));
+    if (head == QLatin1String("cabin_vibration_mm")) {
+        if (last == QLatin1String("frequency_resolution_hz"))
+            return QCoreApplication::translate("ReplayFigureText",
+                                               "Cabin vibration spectrum, resolution");
+        if (last == QLatin1String("segment_s"))
+            return QCoreApplication::translate("ReplayFigureText",
+                                               "Cabin vibration spectrum, segment");
+        return QCoreApplication::translate("ReplayFigureText", "Cabin vibration %1, %2")
+            .arg(parts.value(1).toUpper(),
+                 last == QLatin1String("rms")
+                     ? QCoreApplication::translate("ReplayFigureText", "rms about the mean")
+                     : statName(last));
+    }
+    if (head == QLatin1String("cabin_error_reduction_by_axis_percent"))
+        return QCoreApplication::translate("ReplayFigureText",
+                                           "Cabin error reduced on the feed, %1")
+            .arg(last == QLatin1String("worst")
+                     ? QCoreApplication::translate("ReplayFigureText", "worst axis")
+                     : last.toUpper());
     if (head == QLatin1String("feed_orientation_error_arcmin"))
         return QCoreApplication::translate("ReplayFigureText", "Feed orientation error, %1")
             .arg(statName(last));
@@ -103,8 +137,11 @@ QString figureNumberText(const ReplayFigure& f, double value) {
 }
 
 QString figureValueText(const ReplayFigure& f) {
-    return f.value ? figureNumberText(f, *f.value)
-                   : QCoreApplication::translate("ReplayFigureText", "unavailable");
+    if (f.value) return figureNumberText(f, *f.value);
+    // Without a value: the record lacks it (with the reason), or its window had no cycle.
+    return f.unavailableReason.empty()
+               ? QCoreApplication::translate("ReplayFigureText", "none (no cycle)")
+               : QCoreApplication::translate("ReplayFigureText", "unavailable");
 }
 
 QString figureWindowText(const ReplayFigure& f) {
@@ -112,6 +149,9 @@ QString figureWindowText(const ReplayFigure& f) {
     switch (f.window) {
         case FigureWindow::Tracking:
             return QCoreApplication::translate("ReplayFigureText", "tracking, %1").arg(span(f));
+        case FigureWindow::Preadjusting:
+            return QCoreApplication::translate("ReplayFigureText", "preadjustment, %1")
+                .arg(span(f));
         case FigureWindow::TrackingFirst20s:
             return QCoreApplication::translate("ReplayFigureText",
                                                "tracking within 20 s of the start, %1")

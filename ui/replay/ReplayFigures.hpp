@@ -2,7 +2,9 @@
 // A recorded run's figures, recomputed from its record with the definitions the simulated
 // session uses for summary.json (app/session/SimSession.cpp, summarise() and collect()): the
 // same cycles (the supervisor tracking), the same rms and peak, the same reduction, the same
-// first 20 s. Figures the record cannot give are present, without a value, with the reason.
+// first 20 s, the same vibration spectrum (core/records/FigureStatistics). Figures the record
+// cannot give are present, without a value, with the reason; figures whose window holds no
+// cycle are present without a value and without a reason (summary.json's null).
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@ namespace m3::ui {
 /// Which part of the run a figure is taken over.
 enum class FigureWindow {
     Tracking,          ///< every cycle the supervisor was tracking
+    Preadjusting,      ///< every cycle of the preadjustment
     TrackingFirst20s,  ///< tracking cycles within 20 s of the start (preadjustment on)
     TrackingAfter20s,  ///< tracking cycles later than that
     First20s,          ///< every cycle within 20 s of the start, preadjustment included
