@@ -116,12 +116,11 @@ TEST(M3ctl, SimulateWritesSummaryRecordAndPlots) {
     }
 }
 
-TEST(M3ctl, SimulateTakesTheRampAndRefusesANegativeOne) {
+// The ramp's effect on the machine is tested where it shows (smooth_start_test,
+// PaperScenarios.ThePapersAbruptStartKicksTheCabin): on `hold` the feed does not move, and
+// ramp_s in the summary is only the option echoed back.
+TEST(M3ctl, SimulateRefusesANegativeRamp) {
     const std::string dir = ::testing::TempDir() + "ramp_" + std::to_string(getpid());
-    const CliRun run =
-        m3ctl("simulate --scenario hold --hold-duration 2 --ramp 3.5 --overwrite --out " + dir);
-    ASSERT_EQ(run.exitCode, 0) << run.err;
-    EXPECT_EQ(run.json()["ramp_s"].get<double>(), 3.5);
     const CliRun bad = m3ctl("simulate --scenario hold --ramp -1 --out " + dir);
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--ramp"), std::string::npos) << bad.err;

@@ -151,16 +151,15 @@ void expectFigures(const Json& o, double durationS) {
     EXPECT_NEAR(o["samples"].get<double>(), durationS * kCyclesPerS,
                 0.002 * durationS * kCyclesPerS);
     ASSERT_TRUE(o["feed_error_mm"].is_object());
-    for (const char* axis : {"x", "y", "z"})
-        for (const char* stat : {"rms", "peak"}) {
-            const double v = o["feed_error_mm"][axis][stat].get<double>();
-            EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << axis << " " << stat;
-        }
-    ASSERT_TRUE(o["pointing_error_arcsec"].is_object());
-    for (const char* stat : {"rms", "peak"}) {
-        const double v = o["pointing_error_arcsec"][stat].get<double>();
-        EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << stat;
+    // A real feed errs (never exactly 0), and an rms is never above its peak.
+    for (const char* axis : {"x", "y", "z"}) {
+        const double rms = o["feed_error_mm"][axis]["rms"].get<double>();
+        const double peak = o["feed_error_mm"][axis]["peak"].get<double>();
+        EXPECT_GT(rms, 0.0) << axis;
+        EXPECT_LE(rms, peak) << axis;
     }
+    ASSERT_TRUE(o["pointing_error_arcsec"].is_object());
+    EXPECT_GT(o["pointing_error_arcsec"]["rms"].get<double>(), 0.0);
     EXPECT_LE(o["pointing_error_arcsec"]["rms"].get<double>(),
               o["pointing_error_arcsec"]["peak"].get<double>());
 }

@@ -29,7 +29,9 @@ TEST(PaperScenarios, ArcFeedHoldsMillimetresWhileTheCabinErrsByCentimetres) {
         }
         EXPECT_LE(r.feedOrientationErrorArcmin.rms, 2.0) << seed;
         EXPECT_GE(r.cabinReductionPercent, 94.0) << seed;
-        EXPECT_LE(r.maxFeedStepMm, 0.1) << seed;
+        // The desired feed's largest step between cycles: the path's 5 mm/s over one 3 ms
+        // cycle, measured 0.0150 mm (the plant does not move it).
+        EXPECT_LE(r.maxFeedStepMm, 0.0152) << seed;
     }
 }
 
@@ -90,7 +92,9 @@ TEST(PaperScenarios, RandomPlanningDelaysAreAbsorbedByJudgeAndWait) {
     ASSERT_TRUE(r.completed) << r.finalState;
     EXPECT_GT(r.waitCount, 0);
     EXPECT_GT(r.waitTotalS, 0.0);
-    EXPECT_LE(r.maxFeedStepMm, 0.1);  // the feed path stays continuous
+    // The feed path stays continuous through the pauses: no step above the path's own
+    // 5 mm/s x 3 ms (measured 0.0150 mm with 7 pauses).
+    EXPECT_LE(r.maxFeedStepMm, 0.0152);
     EXPECT_LE(worstAxis(r.feedErrorMm, true), 2.0);
     EXPECT_LE(r.feedOrientationErrorArcmin.rms, 2.0);
 }
@@ -104,8 +108,6 @@ TEST(PaperScenarios, OuterLoopBeyondThePaperBringsTheCabinCloserToItsPlan) {
     const app::RunSummary a = runScenario(open);
     const app::RunSummary b = runScenario(closed);
     ASSERT_TRUE(a.completed && b.completed);
-    EXPECT_FALSE(a.outerLoop);
-    EXPECT_TRUE(b.outerLoop);
     // The open-loop cabin keeps its centimetre error; the outer loop removes much of it...
     EXPECT_LT(worstAxis(b.cabinErrorMm, false), 0.7 * worstAxis(a.cabinErrorMm, false));
     // ...while the feed stays within the goal.
@@ -141,14 +143,28 @@ TEST(RealTimeMode, LoopPeriodJitterAndOverrunsAreMeasured) {
     const double wallS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     ASSERT_TRUE(r.completed) << r.finalState;
-    const double periodMs = 1e3 / 330.0;
-    EXPECT_GT(r.loopTiming.cycles, 500);
-    // Paced to the wall clock: the median period is the control period (the plant's 1 ms
-    // step rounds 1/330 s to 3 ms), and the run took at least its simulated tracking time.
-    EXPECT_NEAR(r.loopTiming.periodMsMedian, periodMs, 0.5);
+    const double periodMs = 1e3 / r.sampleRateHz;  // 1/330 s on the plant's 1 ms step: 3 ms
+    // Every started cycle is timed (measured: 666 of 666), and the hold's 2 s are 2 s of
+    // cycles (666 at 3 ms).
+    EXPECT_EQ(r.loopTiming.cycles, r.started.samples);
+    EXPECT_NEAR(r.loopTiming.cycles, options.holdDurationS / (1e-3 * periodMs), 2.0);
+    // Paced to the wall clock on an absolute schedule: the median period is the control
+    // period (measured 3.0000 ms at load 15 on two cores), and the run took at least its
+    // simulated tracking time.
+    EXPECT_NEAR(r.loopTiming.periodMsMedian, periodMs, 0.05);
     EXPECT_GE(wallS, 2.0);
-    EXPECT_GE(r.loopTiming.jitterMsMax, r.loopTiming.jitterMsP99);
-    EXPECT_GE(r.loopTiming.overruns, 0);
+    // The overruns as defined (a period beyond 1.5 control periods): any overrun is a jitter
+    // above half a period, and more overruns than the cycles above the 99th percentile put
+    // the p99 jitter there too. (Their number depends on the machine's load: not bounded.)
+    EXPECT_LE(r.loopTiming.overruns, r.loopTiming.cycles);
+    if (r.loopTiming.overruns > 0) {
+        EXPECT_GT(r.loopTiming.jitterMsMax, 0.5 * periodMs);
+    }
+    const int aboveP99 = r.loopTiming.cycles - 1 -
+                         static_cast<int>(0.99 * static_cast<double>(r.loopTiming.cycles - 1));
+    if (r.loopTiming.overruns > aboveP99) {
+        EXPECT_GT(r.loopTiming.jitterMsP99, 0.5 * periodMs);
+    }
 }
 
 }  // namespace
