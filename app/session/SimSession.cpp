@@ -460,6 +460,8 @@ void SimSession::collect() {
         }
         e.feedOrientationErrorRad = orientationError;
         e.trueError = true;
+        if (havePaper)
+            for (int a = 0; a < 3; ++a) e.feedErrorPaperM[a] = feedErrorPaper[a];
         recorder_->record(e);
         if (s.legsCommanded && !s.winchesCommanded) {
             records::CommandRow c;

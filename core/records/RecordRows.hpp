@@ -3,6 +3,7 @@
 // Fixed-size and heap-free, so that the control loop can hand them to the recorder's queue
 // without allocating; text travels in fixed char buffers, cut at their capacity.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -47,6 +48,10 @@ struct ErrorRow {
     /// True when measured against the simulated world's true pose, false when against the
     /// controller's measurement (tracker, leg encoders).
     bool trueError = false;
+    /// The paper's measure of the feed error (the tracker's raw cabin sample and the legs'
+    /// forward kinematics from their encoders, minus the desired feed); NaN (NULL in the
+    /// table) in a cycle without it.
+    std::array<double, 3> feedErrorPaperM{NAN, NAN, NAN};
 };
 
 /// Table `planner`: one coarse via point planned by the macro planner.

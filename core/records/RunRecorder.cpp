@@ -60,6 +60,7 @@ struct Binder {
         for (auto v : r.feedErrorM) real(v);
         real(r.feedOrientationErrorRad);
         integer(r.trueError ? 1 : 0);
+        for (auto v : r.feedErrorPaperM) real(v);  // NaN binds as NULL
     }
     void operator()(const PlannerRow& r) {
         real(r.timeS);

@@ -34,7 +34,10 @@
 //   errors        t_s, cabin_ex_m, cabin_ey_m, cabin_ez_m, feed_ex_m, feed_ey_m, feed_ez_m
 //                 (actual minus desired position, global frame), feed_orientation_rad
 //                 (angle between actual and desired feed frames), true_error (1: against the
-//                 simulated world's truth; 0: against the controller's measurements)
+//                 simulated world's truth; 0: against the controller's measurements),
+//                 feed_paper_ex_m, feed_paper_ey_m, feed_paper_ez_m (the paper's measure of
+//                 the feed error: the tracker's raw cabin and the legs' encoders; NULL in a
+//                 cycle without it)
 //   planner       t_s (plan finished), coarse_index, theta_rad, plan_ms, iterations,
 //                 evaluations, status (planner status code, 0 = ok)
 //   waits         start_s, duration_s, coarse_index (judge-and-wait pauses)

@@ -45,6 +45,8 @@ std::vector<TableSchema> makeRowTables() {
                               "feed_ez_m", "feed_orientation_rad"})
             add(t, c, "REAL");
         add(t, "true_error", "INTEGER");
+        for (const char* c : {"feed_paper_ex_m", "feed_paper_ey_m", "feed_paper_ez_m"})
+            add(t, c, "REAL");
         tables.push_back(std::move(t));
     }
     {

@@ -99,7 +99,7 @@ TEST_F(ReplayPageTest, TheFiguresTableShowsTheSummarysNumbers) {
         EXPECT_FALSE(table->item(row, 3)->text().isEmpty()) << key;
         ++compared;
     }
-    EXPECT_GE(compared, 59);  // every figure the record holds (59 today)
+    EXPECT_GE(compared, 71);  // every figure the record holds (71 today)
     // For people: the page as it shows the record (build/test-artefacts/replay_page.png).
     page.resize(1280, 900);
     page.grab().save(QStringLiteral(M3_ARTEFACT_DIR "/replay_page.png"));

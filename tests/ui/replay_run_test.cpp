@@ -56,7 +56,7 @@ TEST_F(ReplayRunTest, FiguresEqualTheRunsSummary) {
             EXPECT_NEAR(*f.value, *expected, 1e-9 * std::max(1.0, std::abs(*expected))) << f.key;
         ++compared;
     }
-    EXPECT_GE(compared, 59);  // every figure the record holds (59 today)
+    EXPECT_GE(compared, 71);  // every figure the record holds (71 today)
     // The error figures the issue asks about are there, with values, over the tracking.
     for (const char* key :
          {"cabin_error_mm.x.rms", "cabin_error_mm.y.peak", "feed_error_mm.z.rms",

@@ -32,8 +32,19 @@ struct Window {
 // One window's error sums, as app/session/ErrorWindow accumulates them.
 struct ErrorSums {
     std::array<double, 3> cabinSq{}, feedSq{}, cabinPeak{}, feedPeak{}, cabinSum{};
+    std::array<double, 3> paperSq{}, paperPeak{};
+    std::int64_t paperSamples = 0;
     double orientationSq = 0.0, orientationPeak = 0.0;
     void add(const ReplaySeries& s, std::size_t i) {
+        // The paper's measure where the cycle had one (the session writes all three or none).
+        if (i < s.feedErrorPaperM[0].size() && !std::isnan(s.feedErrorPaperM[0][i])) {
+            ++paperSamples;
+            for (int a = 0; a < 3; ++a) {
+                const double p = s.feedErrorPaperM[a][i];
+                paperSq[a] += p * p;
+                paperPeak[a] = std::max(paperPeak[a], std::abs(p));
+            }
+        }
         for (int a = 0; a < 3; ++a) {
             const double c = s.cabinErrorM[a][i];
             const double f = s.feedErrorM[a][i];
@@ -172,14 +183,17 @@ std::vector<ReplayFigure> computeReplayFigures(const ReplaySeries& s) {
                              valueIf(have, arcmin * std::sqrt(e.orientationSq / n)), window, span));
         out.push_back(figure(prefix + "feed_orientation_error_arcmin.peak", "arcmin",
                              valueIf(have, arcmin * e.orientationPeak), window, span));
-        const char* paperReason =
-            "the paper's measure (the tracker's raw sample and the legs' encoders) is not in "
-            "the record";
-        for (int a = 0; a < 3; ++a)
-            for (const char* stat : {"rms", "peak"})
-                out.push_back(
-                    unavailable(prefix + "feed_error_paper_mm." + kAxisNames[a] + "." + stat, "mm",
-                                paperReason));
+        // The paper's measure over the window's cycles that had one.
+        const bool havePaper = e.paperSamples > 0;
+        const double np = static_cast<double>(std::max<std::int64_t>(1, e.paperSamples));
+        for (int a = 0; a < 3; ++a) {
+            const std::string axis = prefix + "feed_error_paper_mm." + kAxisNames[a];
+            out.push_back(figure(axis + ".rms", "mm",
+                                 valueIf(havePaper, 1e3 * std::sqrt(e.paperSq[a] / np)), window,
+                                 span));
+            out.push_back(figure(axis + ".peak", "mm", valueIf(havePaper, 1e3 * e.paperPeak[a]),
+                                 window, span));
+        }
     };
     errorFigures("", track, tracking, trackWindow);
     const bool tracked = tracking.samples > 0;

@@ -155,6 +155,14 @@ void ReplayRun::load(const records::RunReader& reader) {
         s.feedErrorMm[a] = inMm(s.feedErrorM[a]);
     }
     s.feedOrientationErrorRad = reader.series("errors", "feed_orientation_rad");
+    // The paper's measure: in records written since it was added (NaN before).
+    const std::vector<std::string> errorColumns = reader.columns("errors");
+    const char* paperColumns[3] = {"feed_paper_ex_m", "feed_paper_ey_m", "feed_paper_ez_m"};
+    for (int a = 0; a < 3; ++a)
+        s.feedErrorPaperM[a] = std::find(errorColumns.begin(), errorColumns.end(),
+                                         paperColumns[a]) != errorColumns.end()
+                                   ? reader.series("errors", paperColumns[a])
+                                   : std::vector<double>(s.errorTimeS.size(), NAN);
     const double arcmin = radToDeg(1.0) * 60.0;
     for (double rad : s.feedOrientationErrorRad)
         s.feedOrientationErrorArcmin.push_back(arcmin * rad);
@@ -207,6 +215,7 @@ ReplaySeries ReplayRun::seriesIn(double fromS, double toS) const {
         out.feedErrorMm[a] = slice(s.feedErrorMm[a], errors);
         out.cabinErrorM[a] = slice(s.cabinErrorM[a], errors);
         out.feedErrorM[a] = slice(s.feedErrorM[a], errors);
+        out.feedErrorPaperM[a] = slice(s.feedErrorPaperM[a], errors);
     }
     out.feedOrientationErrorArcmin = slice(s.feedOrientationErrorArcmin, errors);
     out.feedOrientationErrorRad = slice(s.feedOrientationErrorRad, errors);

@@ -32,6 +32,9 @@ struct ReplaySeries {
     std::array<std::vector<double>, 3> cabinErrorM;
     std::array<std::vector<double>, 3> feedErrorM;
     std::vector<double> feedOrientationErrorRad;
+    /// The paper's measure of the feed error (m); NaN where a cycle had none, or all NaN in
+    /// a record written before the record held it.
+    std::array<std::vector<double>, 3> feedErrorPaperM;
 
     // Table `planner`: one row per coarse via point planned.
     std::vector<double> planTimeS;
