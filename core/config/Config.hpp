@@ -127,12 +127,18 @@ struct ObservingConfig {
 
 /// How the platform cancels the cabin's motion (core/runtime/CabinEstimator, Controller's
 /// compensatedCabin, where the analysis is). Defaults: the 50 m model.
+enum class DeviationFilterKind {
+    LowPass,        ///< H = w^2 / (s + w)^2: follows a step without error, a ramp with lag
+    RampFollowing,  ///< H = (w^2 + 2 w s) / (s + w)^2: follows a ramp without lag
+};
+
 struct CompensationConfig {
     /// Closed-loop pole frequency of the tracker filter: noise against lag.
     double estimatorBandwidthHz = 5.0;
     /// Corner of the second-order low-pass on the cabin's deviation from its plan: the
     /// compensation's bandwidth, bounded by the platform's reaction on the cabin; 0: none.
     double deviationFilterHz = 0.5;
+    DeviationFilterKind deviationFilterKind = DeviationFilterKind::LowPass;
     /// The cabin is predicted this far beyond now: the legs' response delay.
     double predictionLeadS = 0.0074;
 };

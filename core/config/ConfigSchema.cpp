@@ -120,6 +120,7 @@ double degreesForExactRadians(double rad) {
     }
 
 const std::vector<std::string> kImplementations{"simulator", "hardware"};
+const std::vector<std::string> kDeviationFilterKinds{"low_pass", "ramp_following"};
 
 std::string implementationName(DeviceImplementation implementation) {
     return implementation == DeviceImplementation::Hardware ? "hardware" : "simulator";
@@ -322,6 +323,23 @@ std::vector<SectionSpec> buildSchema() {
               closed(0.1, 100.0), P::Optional},
              {"deviation_filter_hz", M3_NUMBER(compensation.deviationFilterHz), closed(0.0, 100.0),
               P::Optional},
+             {"deviation_filter_kind",
+              Access<std::string>{
+                  [](const Config& c) -> std::string {
+                      return c.compensation.deviationFilterKind ==
+                                     DeviationFilterKind::RampFollowing
+                                 ? "ramp_following"
+                                 : "low_pass";
+                  },
+                  [](Config& c, const std::string& v) {
+                      c.compensation.deviationFilterKind = v == "ramp_following"
+                                                               ? DeviationFilterKind::RampFollowing
+                                                               : DeviationFilterKind::LowPass;
+                  }},
+              {},
+              P::Optional,
+              false,
+              kDeviationFilterKinds},
              // Up to the estimator's horizon (50 ms): beyond it predictions are held.
              {"prediction_lead_s", M3_NUMBER(compensation.predictionLeadS), closed(0.0, 0.05),
               P::Optional},

@@ -59,7 +59,7 @@ Controller::Controller(const Config& config, devices::CableDrives& drives,
       monitor_(DeviceMonitorSettings::fromConfig(config, supervisor_.limits())),
       consistency_(supervisor_.limits()),
       quantisers_(makeQuantisers(cableUnits_)),
-      deviation_(config.compensation.deviationFilterHz),
+      deviation_(config.compensation.deviationFilterHz, config.compensation.deviationFilterKind),
       jogLimits_(config, supervisor_.limits().legCommandMarginM) {
     baseInCabin_.translation() = config.stewart.baseOriginInCabinM;
     // A continuous cabin jog's way: a point every cabin_check_spacing_m over its range, and

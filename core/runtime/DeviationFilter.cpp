@@ -33,38 +33,43 @@ namespace m3 {
 const Vec6& DeviationFilter::update(const Vec6& measured, double dtS) {
     if (!seeded_ || !measured.allFinite() || !(cornerHz_ > 0.0)) {
         value_ = measured;
+        output_ = measured;
         rate_.setZero();
         seeded_ = measured.allFinite();
-        return value_;
+        return output_;
     }
+    const double w = 2.0 * kPi * cornerHz_;
     if (dtS > 0.0) {
-        const double w = 2.0 * kPi * cornerHz_;
         // Semi-implicit Euler of x'' = w^2 (u - x) - 2 w x' (stable for w dt < 2).
         rate_ += dtS * (w * w * (measured - value_) - 2.0 * w * rate_);
         value_ += dtS * rate_;
     }
-    return value_;
+    output_ = value_;
+    if (kind_ == DeviationFilterKind::RampFollowing) output_ += (2.0 / w) * rate_;
+    return output_;
 }
 
 namespace {
-std::complex<double> response(double frequencyHz, double cornerHz) {
+std::complex<double> response(double frequencyHz, double cornerHz, DeviationFilterKind kind) {
     if (!(cornerHz > 0.0)) return {1.0, 0.0};
     const std::complex<double> s(0.0, frequencyHz / cornerHz);
-    return 1.0 / ((s + 1.0) * (s + 1.0));
+    const std::complex<double> numerator =
+        kind == DeviationFilterKind::RampFollowing ? 1.0 + 2.0 * s : std::complex<double>(1.0);
+    return numerator / ((s + 1.0) * (s + 1.0));
 }
 }  // namespace
 
-double DeviationFilter::gain(double frequencyHz, double cornerHz) {
-    return std::abs(response(frequencyHz, cornerHz));
+double DeviationFilter::gain(double frequencyHz, double cornerHz, DeviationFilterKind kind) {
+    return std::abs(response(frequencyHz, cornerHz, kind));
 }
 
-double DeviationFilter::phaseRad(double frequencyHz, double cornerHz) {
-    return std::arg(response(frequencyHz, cornerHz));
+double DeviationFilter::phaseRad(double frequencyHz, double cornerHz, DeviationFilterKind kind) {
+    return std::arg(response(frequencyHz, cornerHz, kind));
 }
 
 double DeviationFilter::reactionDampingNsPerM(double movingMassKg, double frequencyHz,
-                                              double cornerHz) {
-    return movingMassKg * 2.0 * kPi * frequencyHz * response(frequencyHz, cornerHz).imag();
+                                              double cornerHz, DeviationFilterKind kind) {
+    return movingMassKg * 2.0 * kPi * frequencyHz * response(frequencyHz, cornerHz, kind).imag();
 }
 
 }  // namespace m3

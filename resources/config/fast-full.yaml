@@ -175,6 +175,20 @@ sky:
   min_sun_separation_deg: 10.0  # estimate: as fast50m.yaml
   # No weather: no refraction. See fast50m.yaml for the weather: block.
 
+# Optional section: the compensation (core/runtime/DeviationFilter.cpp: the analysis).
+compensation:
+  estimator_bandwidth_hz: 5.0
+  # The 50 m model's corner. It lies among this machine's lowest cabin modes (0.1-0.5 Hz),
+  # where the cabin loses up to m w_c / 2 of damping through the 469 kg moving platform: the
+  # hour does not complete (docs/full-scale.md). Measured on seed 1 in 4 m/s: 0.5 Hz rings at
+  # 0.55 Hz in the slew, 2 Hz 72 s into tracking, 5 Hz within a second of preadjusting.
+  # No low-pass corner both cancels these modes and keeps them damped; see docs/full-scale.md.
+  deviation_filter_hz: 0.5
+  # estimate: 2 zeta / w_n of the legs' 10 Hz, zeta 0.7 position loop (the plant's leg servo
+  # is an estimate too). With the 0.5 Hz corner it changes nothing measurable (seed 1, 4 m/s:
+  # the ringing faults at 731 s with it, at 730 s with the 50 m model's 7.4 ms).
+  prediction_lead_s: 0.022
+
 # Optional section: the feed's slews and the path check.
 observing:
   # estimate: FAST's cabin moves at up to a few tens of cm/s between sources; 0.1 m/s keeps
