@@ -280,9 +280,7 @@ bool SimSession::loadScenarioPath(std::string& reason) {
 }
 
 Transform SimSession::trueFeed(const sim::PlantSnapshot& truth) const {
-    Transform base = Transform::Identity();
-    base.translation() = config_.stewart.baseOriginInCabinM;
-    return poseToTransform(truth.cabinPose) * base * poseToTransform(truth.platformPose);
+    return truth.feedGlobal;  // the plant's own Stewart geometry and base registration
 }
 
 Vec3 SimSession::trueFeedPositionM() const {

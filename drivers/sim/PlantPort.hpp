@@ -26,18 +26,32 @@ class PlantPort {
     virtual void setWinchEnabled(int i, bool enabled) = 0;
 
     // --- Stewart legs (electric cylinders behind the motion controller) ---
-    /// Length reference of leg i (m, joint to joint) and its rate (m/s).
+    /// Length reference of leg i in its encoder's terms (m; the true joint-to-joint length
+    /// is this plus the leg's zero offset) and its rate (m/s).
     virtual void setLegReference(int i, double lengthM, double velocityMPerS) = 0;
     /// True joint-to-joint length of leg i (m).
     virtual double legLengthM(int i) const = 0;
+    /// What leg i's own encoder reads (m): the terms of setLegReference. Default: the true
+    /// length (a plant without zero offsets).
+    virtual double legEncoderLengthM(int i) const { return legLengthM(i); }
     /// Axial force leg i exerts now (N, positive pushing).
     virtual double legForceN(int i) const = 0;
     virtual void setLegsEnabled(bool enabled) = 0;
 
     // --- what the laser tracker sees ---
-    /// True pose of the cabin frame in the global frame (the tracker's 6-DOF target is
-    /// mounted at the cabin frame origin; the tracker reports in the global frame).
+    /// True pose of the cabin frame in the global frame.
     virtual Transform cabinPose() const = 0;
+    /// True pose of the tracker's 6-DOF target, global (the controller believes it is the
+    /// cabin frame). Default: exactly the cabin frame.
+    virtual Transform targetPose() const { return cabinPose(); }
+    /// Whether anything of the machine (a cable) passes within clearanceM of the straight
+    /// segment fromM-toM (a tracker's beam). Default: nothing does.
+    virtual bool beamBlocked(const Vec3& fromM, const Vec3& toM, double clearanceM) const {
+        (void)fromM;
+        (void)toM;
+        (void)clearanceM;
+        return false;
+    }
 };
 
 }  // namespace m3::sim

@@ -1,5 +1,7 @@
 #include "drivers/sim/SimPoseTracker.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,7 +33,30 @@ SimPoseTracker::SimPoseTracker(PlantPort& plant, const Config& config,
       settings_(settings),
       periodS_(1.0 / config.tracker.rateHz),
       orientationNoiseRad_(settings.orientationNoiseArcsec * kArcsecToRad),
-      random_(seed) {}
+      orientationSystematicRad_(settings.orientationSystematicArcsec * kArcsecToRad),
+      random_(seed) {
+    // The instrument's own draws, once: its clock's rate, the systematic errors' start.
+    const double rate = 1.0 + settings.clockRateSigmaPpm * 1e-6 * normal_(random_);
+    periodS_ /= rate;
+    for (int axis = 0; axis < 6; ++axis) systematic_[axis] = normal_(random_);
+}
+
+Vec3 SimPoseTracker::systematicErrorM() const {
+    const double distanceM = (currentTarget_.translation() - settings_.stationM).norm();
+    const double sigmaM =
+        0.5 * (settings_.systematicMpeConstantM + settings_.systematicMpePerM * distanceM);
+    return sigmaM * systematic_.head<3>();
+}
+
+Transform SimPoseTracker::interpolatedTarget(double timeS) const {
+    const double spanS = nowS() - previousTimeS_;
+    const double f = spanS > 0.0 ? std::clamp((timeS - previousTimeS_) / spanS, 0.0, 1.0) : 1.0;
+    Transform t = Transform::Identity();
+    t.translation() = (1.0 - f) * previousTarget_.translation() + f * currentTarget_.translation();
+    const Eigen::Quaterniond q0(previousTarget_.linear()), q1(currentTarget_.linear());
+    t.linear() = q0.slerp(f, q1).normalized().toRotationMatrix();
+    return t;
+}
 
 bool SimPoseTracker::answering() {
     if (!faults_.effective(FaultDevice::PoseTracker, kAllChannels, nowS()).off) return true;
@@ -60,7 +85,11 @@ Result SimPoseTracker::activate() {
     lock_ = TrackerLock::Locked;
     clearTransit();
     hasLatest_ = false;
-    nextMeasureS_ = nowS();
+    // Its own phase: the first cycle somewhere within a period.
+    nextMeasureS_ = nowS() + uniform_(random_) * periodS_;
+    previousTimeS_ = lastMeasureS_ = nowS();
+    previousTarget_ = currentTarget_ = plant_.targetPose();
+    lastDeliverAtS_ = nowS();
     lifecycle_.complete(Transition::Activate);
     return Result::success();
 }
@@ -129,17 +158,14 @@ void SimPoseTracker::updateLock(double now, bool injectedBeamBreak) {
     }
 }
 
-void SimPoseTracker::measure(double now, const EffectiveFaults& f) {
+void SimPoseTracker::measure(double now, const Transform& truth, const EffectiveFaults& f) {
     ++sequence_;
     statistics_.measured = sequence_;
-    updateLock(now, f.beamBreak);
-
-    PoseSample s;
-    s.sequence = sequence_;
-    s.timestampS = now;
-    s.lock = lock_;
-    s.positionSigmaM = settings_.positionNoiseM;
-    s.orientationSigmaRad = orientationNoiseRad_;
+    const bool blocked =
+        settings_.beamClearanceM > 0.0 &&
+        plant_.beamBlocked(settings_.stationM, truth.translation(), settings_.beamClearanceM);
+    if (blocked) ++statistics_.beamBlocked;
+    updateLock(now, f.beamBreak || blocked);
 
     // Draw the noise every cycle, measured or not, so that a sample's noise depends only on
     // the seed and its sequence number.
@@ -147,10 +173,32 @@ void SimPoseTracker::measure(double now, const EffectiveFaults& f) {
     const Vec3 rotationNoise(normal_(random_), normal_(random_), normal_(random_));
     const bool dropped = uniform_(random_) < settings_.dropoutProbability;
     const bool lostToFault = f.dropFraction > 0.0 && uniform_(random_) < f.dropFraction;
+    Vec6 drive;
+    for (int axis = 0; axis < 6; ++axis) drive[axis] = normal_(random_);
+    const double latencyJitterS = settings_.latencyJitterS * uniform_(random_);
+    const double stampJitterS = settings_.timestampJitterS * normal_(random_);
 
-    const Transform truth = plant_.cabinPose();
-    Vec3 position = truth.translation() + settings_.positionNoiseM * positionNoise;
-    const Vec3 rotationVector = orientationNoiseRad_ * rotationNoise;
+    // The systematic error: exact discretisation of dx = -x / tau dt + sqrt(2 / tau) dW.
+    const double a = std::exp(-(now - lastMeasureS_) / settings_.systematicTimeConstantS);
+    systematic_ = a * systematic_ + std::sqrt(std::max(0.0, 1.0 - a * a)) * drive;
+    lastMeasureS_ = now;
+    const double distanceM = (truth.translation() - settings_.stationM).norm();
+    const double systematicSigmaM =
+        0.5 * (settings_.systematicMpeConstantM + settings_.systematicMpePerM * distanceM);
+
+    PoseSample s;
+    s.sequence = sequence_;
+    // The tracker's own time stamp, kept increasing.
+    s.timestampS = std::max(now + settings_.clockOffsetS + stampJitterS, lastStampS_ + 1e-9);
+    lastStampS_ = s.timestampS;
+    s.lock = lock_;
+    s.positionSigmaM = settings_.positionNoiseM;
+    s.orientationSigmaRad = orientationNoiseRad_;
+
+    Vec3 position = truth.translation() + settings_.positionNoiseM * positionNoise +
+                    systematicSigmaM * systematic_.head<3>();
+    const Vec3 rotationVector =
+        orientationNoiseRad_ * rotationNoise + orientationSystematicRad_ * systematic_.tail<3>();
     const double angle = rotationVector.norm();
     Mat3 rotation = truth.linear();
     if (angle > 0.0)
@@ -195,7 +243,11 @@ void SimPoseTracker::measure(double now, const EffectiveFaults& f) {
         ringHead_ = (ringHead_ + 1) % kRingCapacity;
         --ringSize_;
     }
-    ring_[(ringHead_ + ringSize_) % kRingCapacity] = {s, now + settings_.latencyS + f.delayS};
+    // Latency with jitter; a sample never overtakes the one before it.
+    const double deliverAtS =
+        std::max(now + settings_.latencyS + latencyJitterS + f.delayS, lastDeliverAtS_);
+    lastDeliverAtS_ = deliverAtS;
+    ring_[(ringHead_ + ringSize_) % kRingCapacity] = {s, deliverAtS};
     ++ringSize_;
 }
 
@@ -203,16 +255,22 @@ void SimPoseTracker::update() {
     if (lifecycle_.is(LifecycleState::Unconfigured)) return;
     if (!answering() || !lifecycle_.is(LifecycleState::Active)) return;
     const double now = nowS();
+    currentTarget_ = plant_.targetPose();
     if (now + kTimeEpsilonS >= nextMeasureS_) {
         const EffectiveFaults f = faults_.effective(FaultDevice::PoseTracker, kAllChannels, now);
-        // Cycles missed by a plant step longer than the period count as lost.
-        while (nextMeasureS_ + periodS_ <= now + kTimeEpsilonS) {
+        // Cycles further back than one plant step (a long advance between updates) have no
+        // state to interpolate from: they count as lost.
+        while (nextMeasureS_ < previousTimeS_ - kTimeEpsilonS) {
             nextMeasureS_ += periodS_;
             ++sequence_;
         }
-        measure(now, f);
-        nextMeasureS_ += periodS_;
+        while (nextMeasureS_ <= now + kTimeEpsilonS) {
+            measure(nextMeasureS_, interpolatedTarget(nextMeasureS_), f);
+            nextMeasureS_ += periodS_;
+        }
     }
+    previousTimeS_ = now;
+    previousTarget_ = currentTarget_;
     while (ringSize_ > 0 && ring_[ringHead_].deliverAtS <= now + kTimeEpsilonS) {
         latest_ = ring_[ringHead_].sample;
         latest_.receivedS = now;

@@ -1,13 +1,21 @@
 #pragma once
-// The laser tracker, simulated on the plant: every 1 / tracker.rate_hz (330 Hz) it measures
-// the plant's true cabin pose with Gaussian noise (position per axis, orientation as a small
-// rotation vector per axis), and delivers the sample latency_s later through a small ring
-// (no allocation). Samples are lost in transit with dropout_probability; the beam can break
-// (at random, at beam_break_rate_per_s, or by fault) and then the tracker reports BeamBroken,
-// then Searching for reacquire_s, then Locked again. Sequence numbers count every
+// The laser tracker as an instrument, simulated on the plant. It measures the plant's true
+// target pose (PlantPort::targetPose: the 6-DOF target with its own registration on the cabin)
+// at its own instants: every nominal 1 / tracker.rate_hz of its own clock, whose rate differs
+// from nominal by a drawn error (clock_rate_sigma_ppm) and whose phase is random, so the
+// samples fall between plant steps; the pose there is interpolated between the previous and
+// the current plant state (linear in position, slerp in rotation), so no 1 ms grid beats
+// against the controller's cycle. Errors: white noise (position per axis, orientation as a
+// small rotation vector per axis) plus a slowly varying systematic error, a first-order
+// Gauss-Markov process per axis, in position of sigma = half the maximum permissible error
+// U = constant + perM x distance from the station, in orientation of its own sigma. Delivery
+// latency_s later plus a uniform jitter, never overtaking an earlier sample, through a small
+// ring (no allocation). Time stamps are the tracker's: true time plus a constant offset and a
+// white jitter. Samples are lost in transit with dropout_probability; the beam breaks at random
+// (beam_break_rate_per_s), by fault, or while any cable passes within beam_clearance_m of the
+// line from the station to the target (PlantPort::beamBlocked); the tracker then reports
+// BeamBroken, then Searching for reacquire_s, then Locked again. Sequence numbers count every
 // measurement cycle, so a lost sample shows as a gap. Faults from the FaultBook act on top.
-// Measurement instants fall on plant steps (the first step at or after each cycle time);
-// every sample's time stamp is the time of the pose it carries.
 #include <array>
 #include <cstdint>
 #include <random>
@@ -32,6 +40,7 @@ class SimPoseTracker final : public devices::PoseTracker {
         std::uint64_t droppedInTransit = 0;  ///< lost with dropout_probability
         std::uint64_t lostToFaults = 0;      ///< lost to intermittent faults
         std::uint64_t beamBreaks = 0;        ///< random beam breaks begun
+        std::uint64_t beamBlocked = 0;       ///< cycles with a cable across the beam
     };
 
     SimPoseTracker(PlantPort& plant, const Config& config, const SimTrackerSettings& settings,
@@ -49,6 +58,10 @@ class SimPoseTracker final : public devices::PoseTracker {
     void update();
 
     const Statistics& statistics() const { return statistics_; }
+    /// The tracker's measurement period in true time (nominal period / clock rate).
+    double truePeriodS() const { return periodS_; }
+    /// The systematic position error now (m, global axes).
+    Vec3 systematicErrorM() const;
     devices::TrackerLock lock() const { return lock_; }
 
   private:
@@ -59,15 +72,26 @@ class SimPoseTracker final : public devices::PoseTracker {
 
     double nowS() const { return plant_.timeS(); }
     bool answering();
-    void measure(double now, const EffectiveFaults& faults);
+    void measure(double now, const Transform& truth, const EffectiveFaults& faults);
+    Transform interpolatedTarget(double timeS) const;
     void updateLock(double now, bool injectedBeamBreak);
     void clearTransit();
 
     PlantPort& plant_;
     const FaultBook& faults_;
     SimTrackerSettings settings_;
-    double periodS_;
+    double periodS_;  ///< in true time
     double orientationNoiseRad_;
+    double orientationSystematicRad_;
+    double lastDeliverAtS_ = 0.0;
+    double lastStampS_ = -1e300;
+    double lastMeasureS_ = 0.0;
+    // The plant's target at the previous update(), for samples between plant steps.
+    double previousTimeS_ = 0.0;
+    Transform previousTarget_ = Transform::Identity();
+    Transform currentTarget_ = Transform::Identity();
+    // Gauss-Markov states, unit variance: position x, y, z, then rotation x, y, z.
+    Vec6 systematic_ = Vec6::Zero();
 
     devices::Lifecycle lifecycle_;
     std::uint32_t deviceFaults_ = 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/config/Config.hpp"
 #include "drivers/sim/FaultSpec.hpp"
 #include "drivers/sim/plant/PlantSettings.hpp"
 
@@ -20,6 +21,28 @@ struct SimTrackerSettings {
     double beamBreakRatePerS = 0.0;       ///< random beam breaks (Poisson); 0: none
     double beamBreakDurationS = 0.5;
     double reacquireS = 1.0;  ///< searching after the beam returns
+
+    // Added with the tracker as an instrument (SimPoseTracker.hpp); the defaults are the 50 m
+    // model's (resources/config/fast50m.yaml gives the sources).
+    /// Slow systematic position error: per axis a first-order Gauss-Markov process whose sigma
+    /// is half the maximum permissible error U = constant + perM x (station-to-target distance).
+    double systematicMpeConstantM = 15e-6;
+    double systematicMpePerM = 6e-6;
+    double systematicTimeConstantS = 300.0;
+    /// Slow systematic orientation error of the 6-DOF target, 1 sigma per axis (Gauss-Markov,
+    /// same time constant).
+    double orientationSystematicArcsec = 3.0;
+    /// Delivery latency: latencyS plus a uniform jitter in [0, latencyJitterS]; order kept.
+    double latencyJitterS = 0.001;
+    /// The tracker's clock: rate error drawn per tracker (normal, ppm), offset of its time
+    /// stamps from true time, and a white jitter of each stamp (1 sigma).
+    double clockRateSigmaPpm = 20.0;
+    double clockOffsetS = 0.0005;
+    double timestampJitterS = 20e-6;
+    /// Where the tracker stands (global) and how near a cable may pass its beam to the target
+    /// before the beam breaks (rope radius plus a few mm). beamClearanceM 0: no beam check.
+    Vec3 stationM = Vec3(0.0, 0.0, 0.0);
+    double beamClearanceM = 0.0;
 };
 
 /// Longest tracker latency the simulator's delivery buffer holds, fault delays included.

@@ -41,8 +41,11 @@ SimStewartController::SimStewartController(PlantPort& plant, const Config& confi
       random_(seed) {
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        zeroM_[k] = plant_.legLengthM(i);  // incremental encoders count from power-up
-        referenceM_[k] = referenceZeroM_[k] = referenceBaseM_[k] = trueBaseM_[k] = zeroM_[k];
+        // Incremental encoders count from power-up. References are in the leg encoder's terms
+        // (PlantPort::setLegReference), lengths measured from the true length: the two differ
+        // by the leg's zero offset, which only differences may see.
+        zeroM_[k] = trueBaseM_[k] = plant_.legLengthM(i);
+        referenceM_[k] = referenceZeroM_[k] = referenceBaseM_[k] = plant_.legEncoderLengthM(i);
         overloadSinceS_[k] = -1.0;
     }
     lastUpdateS_ = nowS();
@@ -119,7 +122,8 @@ Result SimStewartController::reset() {
         homing_ = HomingState::NotHomed;
         for (int i = 0; i < kLegCount; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            zeroM_[k] = referenceZeroM_[k] = plant_.legLengthM(i);
+            zeroM_[k] = plant_.legLengthM(i);
+            referenceZeroM_[k] = plant_.legEncoderLengthM(i);
         }
     }
     latched_.fill(0);
@@ -154,7 +158,8 @@ Result SimStewartController::enable() {
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
         // Hold where the leg is; the displacement bookkeeping starts here.
-        referenceM_[k] = referenceBaseM_[k] = trueBaseM_[k] = plant_.legLengthM(i);
+        referenceM_[k] = referenceBaseM_[k] = plant_.legEncoderLengthM(i);
+        trueBaseM_[k] = plant_.legLengthM(i);
         if (homing_ == HomingState::Homed) {  // keep the zero: displacements from home
             referenceM_[k] = referenceZeroM_[k] + (trueBaseM_[k] - zeroM_[k]);
             referenceBaseM_[k] = referenceM_[k];

@@ -36,8 +36,8 @@ class SimStewartController final : public devices::StewartController {
     static constexpr double kLimitSwitchBandM = 0.2e-3;
     /// Homing is done when, with the references at the end, no leg has moved more than this
     /// for kHomingSettleS.
-    static constexpr double kHomingToleranceM = 2e-6;
-    static constexpr double kHomingSettleS = 0.05;
+    static constexpr double kHomingToleranceM = 0.1e-6;
+    static constexpr double kHomingSettleS = 0.1;
 
     SimStewartController(PlantPort& plant, const Config& config, const FaultBook& faults,
                          std::uint64_t seed);

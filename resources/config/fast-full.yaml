@@ -227,6 +227,23 @@ plant:
     cog_offset_sigma_m: 0.1              # estimate: ~13x the 50 m model's
     winch_zero_offset_sigma_m: 0.05      # estimate: homing of km-scale cables
     leg_zero_offset_sigma_m: 1.0e-4
+    # --- the machine as built (drawn after the fields above; see PlantParameters::draw) ---
+    stewart_joint_sigma_m: 1.0e-3        # estimate: the 50 m model's 0.1 mm scaled ~10x (a 7 t platform)
+    base_registration_sigma_m: 1.0e-3    # estimate: as the joints
+    base_registration_sigma_deg: 0.01    # estimate: 1 mm over a ~7 m joint circle
+    target_registration_sigma_m: 1.0e-3  # estimate: as the base
+    target_registration_sigma_deg: 0.01
+    # The rope winds on its centre line: drum radius 1.0 m plus the rope radius 0.023 m
+    # (cable.radius_m), +2.3 %. One layer: 50 turns of a 46 mm rope on a drum ~2.5 m long (estimate).
+    # Tower-top pulley left out as on the 50 m model: with the tower top at the pulley's crown the
+    # first-order wrap term cancels; r (beta - sin beta) ~ 1 m x 0.007 = 7 mm at beta ~ 20 deg,
+    # varying by r (1 - cos beta) d beta ~ 3 mm over a 3 deg change of departure angle, slowly
+    # (estimate: pulley radius ~1 m, D/d ~ 40): absorbed by the outer loop, below the wind's 0.1 m.
+    winding_radius_offset_m: 0.023
+    winding_radius_bias_sigma_fraction: 0.003   # estimate: as the 50 m model (relative)
+    rope_modulus_bias_sigma_fraction: 0.1       # DESIGN §3.10: +-20 % across constructions, 2 sigma
+    bedding_in_strain_mean: 2.0e-4              # estimate: pre-stretched strand, as the 50 m model
+    bedding_in_strain_sigma: 1.0e-4
   wind:
     mean_speed_m_per_s: 4.0              # DESIGN §3.10: 4-8 m/s at the site
     towards_azimuth_deg: 0.0
@@ -261,3 +278,17 @@ plant:
     beam_break_rate_per_s: 0.0
     beam_break_duration_s: 0.5
     reacquire_s: 1.0
+    # Maximum permissible error U_xyz = 15 um + 6 um/m (Leica AT901 data sheet), ~1 mm at the
+    # ~150 m from the dish bottom to the cabin; sigma U / 2 per axis, slow (estimate: 300 s).
+    systematic_mpe_constant_m: 15.0e-6
+    systematic_mpe_per_m: 6.0e-6
+    systematic_time_constant_s: 300.0
+    orientation_systematic_arcsec: 10.0  # estimate: as orientation_noise_arcsec
+    latency_jitter_s: 0.002              # estimate: uniform 0-2 ms on top of latency_s
+    clock_rate_sigma_ppm: 20.0           # estimate: an uncompensated crystal
+    clock_offset_s: 0.0005               # estimate: after synchronisation
+    timestamp_jitter_s: 2.0e-5
+    station_x_m: 10.0                    # estimate: near the dish bottom, off the focal axis
+    station_y_m: -10.0
+    station_z_m: 1.0
+    beam_clearance_m: 0.028              # rope radius 23 mm + 5 mm (estimate)

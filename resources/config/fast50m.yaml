@@ -304,6 +304,32 @@ plant:
     cog_offset_sigma_m: 0.01
     winch_zero_offset_sigma_m: 0.01      # cable length at encoder zero (homing error)
     leg_zero_offset_sigma_m: 5.0e-5
+    # --- the machine as built (drawn after the fields above; see PlantParameters::draw) ---
+    stewart_joint_sigma_m: 1.0e-4        # estimate: machining and assembly of the joint seats, 0.1 mm per axis
+    base_registration_sigma_m: 1.0e-4    # estimate: base frame in the cabin frame as surveyed, 0.1 mm
+    base_registration_sigma_deg: 0.01    # estimate: 0.1 mm over the 0.72 m joint circle is ~0.01 deg
+    target_registration_sigma_m: 1.0e-4  # estimate: the 6-DOF target's seat on the cabin, as the base
+    target_registration_sigma_deg: 0.01
+    # The rope winds on its centre line: bare drum radius 0.200 m plus the rope radius 0.00521 m
+    # (cable.radius_m) = 0.2052 m, +2.6 %. One grooved layer: at most 20 turns (winch.max_drum_turns),
+    # so no layer steps. Tower-top pulley left out: with the tower top at the pulley's crown, the
+    # rope's arc on the pulley and the shift of its tangent point cancel to first order; what remains
+    # is r (beta - sin beta), 0.7 mm at r = 0.1 m (estimate: D/d ~ 20 for the 10.4 mm rope) and a
+    # departure angle beta ~ 20 deg, varying by r (1 - cos beta) d beta ~ 0.3 mm over the arc's +-3 deg.
+    winding_radius_offset_m: 0.00521
+    # estimate: rope diameter tolerance +0..+5 % (EN 12385-4 class, 0.26 mm on the radius), groove
+    # depth against where the 0.4 m is measured and flattening under tension (1-2 % of d): about
+    # 0.6 mm on 0.205 m, shared by the six winches of one rope batch and one drum drawing.
+    winding_radius_bias_sigma_fraction: 0.003
+    # A rope's effective modulus is known to about +-20 % across constructions (DESIGN §3.10):
+    # taken as 2 sigma of a bias shared by the six cables (one rope batch).
+    rope_modulus_bias_sigma_fraction: 0.1
+    # estimate: pre-stretched strand (loaded to ~45 % of its breaking strength at the works, which
+    # removes the constructional elongation: Randers Reb, "Pre-stretching") against 0.1-0.25 % for
+    # new strand that is not (DESIGN §3.10); the residual permanent strain since the lengths were
+    # calibrated taken as 0.02 % +- 0.01 % per cable (7 mm on a 35 m cable).
+    bedding_in_strain_mean: 2.0e-4
+    bedding_in_strain_sigma: 1.0e-4
   wind:
     mean_speed_m_per_s: 1.2              # paper: "about 1.2 m/s" during the 50 m experiment
     towards_azimuth_deg: 0.0
@@ -336,3 +362,26 @@ plant:
     beam_break_rate_per_s: 0.0           # random beam breaks (none: inject them as faults)
     beam_break_duration_s: 0.5
     reacquire_s: 1.0                     # estimate: searching after the beam returns
+    # The instrument (SimPoseTracker): the controller believes tracker.position_accuracy_m and
+    # devices.pose_tracker.latency_s; these are what the simulated one does.
+    # Maximum permissible error of a laser tracker, U_xyz = 15 um + 6 um/m (Leica AT901 data
+    # sheet), about 0.1 mm at the 14 m from the station to the cabin; its sigma taken as U / 2
+    # per axis, varying slowly (estimate: thermal drift of the tracker head and the air's index
+    # over minutes: 300 s).
+    systematic_mpe_constant_m: 15.0e-6
+    systematic_mpe_per_m: 6.0e-6
+    systematic_time_constant_s: 300.0
+    # 6-DOF orientation: the paper's instrument states 3 arcsec; taken as 1 sigma of the white
+    # noise above and of a slow error of the same size (estimate; a Leica T-Mac states 0.01 deg,
+    # 36 arcsec: 0.11 mm at the feed's 0.63 m lever arm against 9 um with the paper's 3 arcsec).
+    orientation_systematic_arcsec: 3.0
+    latency_jitter_s: 0.001              # estimate: uniform 0-1 ms on top of latency_s (Ethernet, host)
+    clock_rate_sigma_ppm: 20.0           # estimate: an uncompensated crystal, 10-50 ppm
+    clock_offset_s: 0.0005               # estimate: tracker clock against the controller's after sync
+    timestamp_jitter_s: 2.0e-5           # estimate: time stamping in the tracker's firmware
+    # estimate: the station near the dish bottom, off the focal axis (2.8 m) so that the beam
+    # looks up at the target from the side away from the cables' mean direction.
+    station_x_m: 2.0
+    station_y_m: -2.0
+    station_z_m: 0.3
+    beam_clearance_m: 0.0102             # rope radius 5.2 mm + 5 mm (estimate: beam diameter ~5 mm)

@@ -65,7 +65,7 @@ Eigen::Matrix<double, 6, 6> spatialInertia(const RigidInertia& body) {
 }
 
 CabinMassModel::CabinMassModel(const PlantParameters& parameters, const StewartGeometry& geometry)
-    : baseOriginInCabinM_(parameters.nominal.stewart.baseOriginInCabinM) {
+    : baseInCabin_(parameters.baseInCabin) {
     const StewartConfig& stewart = parameters.nominal.stewart;
     StewartConfig lumping = stewart;
     const double nonMovingKg = stewart.totalMassKg - stewart.movingMassKg;
@@ -80,10 +80,10 @@ CabinMassModel::CabinMassModel(const PlantParameters& parameters, const StewartG
     Vec3 legMomentAtHome = Vec3::Zero();  // of both leg halves, cabin frame, platform at home
     const Transform home = poseToTransform(stewart.homePose);
     for (int i = 0; i < kLegCount; ++i) {
-        const Vec3 base = baseOriginInCabinM_ + geometry.baseJointsM[i];
+        const Vec3 base = baseInCabin_ * geometry.baseJointsM[i];
         rigid = rigid + RigidInertia::pointMass(lowerHalfKg, base);
         legMomentAtHome += lowerHalfKg * base +
-                           upperHalfKg * (baseOriginInCabinM_ + home * geometry.platformJointsM[i]);
+                           upperHalfKg * (baseInCabin_ * (home * geometry.platformJointsM[i]));
     }
     const double structureKg = nonMovingKg - kLegCount * lumping.legMassKg;
     if (structureKg > 0.0) {
@@ -103,9 +103,9 @@ RigidInertia CabinMassModel::movingInCabin(const Vec3& platformPositionM,
                                            const Mat3& platformRotation) const {
     RigidInertia body;
     body.massKg = moving_.massKg;
-    body.cogM = baseOriginInCabinM_ + platformPositionM + platformRotation * moving_.cogM;
-    body.inertiaAboutCogKgM2 =
-        platformRotation * moving_.inertiaAboutCogKgM2 * platformRotation.transpose();
+    body.cogM = baseInCabin_ * (platformPositionM + platformRotation * moving_.cogM);
+    const Mat3 rotation = baseInCabin_.linear() * platformRotation;
+    body.inertiaAboutCogKgM2 = rotation * moving_.inertiaAboutCogKgM2 * rotation.transpose();
     return body;
 }
 

@@ -53,12 +53,13 @@ class CabinMassModel {
     RigidInertia movingInCabin(const Vec3& platformPositionM, const Mat3& platformRotation) const;
     /// rigid() + movingInCabin(platformPose).
     RigidInertia composite(const Vec6& platformPose) const;
-    const Vec3& baseOriginInCabinM() const { return baseOriginInCabinM_; }
+    /// The true base frame in the cabin frame (PlantParameters::baseInCabin).
+    const Transform& baseInCabin() const { return baseInCabin_; }
 
   private:
     RigidInertia rigid_;
     StewartInertia moving_;
-    Vec3 baseOriginInCabinM_ = Vec3::Zero();
+    Transform baseInCabin_ = Transform::Identity();
 };
 
 }  // namespace m3::sim

@@ -8,6 +8,7 @@
 #include "core/statics/MacroForwardKinematics.hpp"
 #include "core/stewart/RotationMath.hpp"
 #include "core/stewart/StewartKinematics.hpp"
+#include "drivers/sim/plant/BeamClearance.hpp"
 
 namespace m3::sim {
 
@@ -36,7 +37,7 @@ Mat3 orthonormalised(const Mat3& r) {
 
 Plant::Plant(const PlantParameters& parameters)
     : parameters_(parameters),
-      geometry_(StewartGeometry::fromConfig(parameters.nominal.stewart)),
+      geometry_(parameters.stewartGeometry()),
       massModel_(parameters, geometry_),
       cables_(parameters.towerTopsM, parameters.anchorsM, parameters.cables,
               parameters.settings.damping.cableChordNsPerM),
@@ -110,6 +111,35 @@ Transform Plant::cabinPose() const {
     return t;
 }
 
+Transform Plant::targetPose() const {
+    return cabinPose() * parameters_.targetInCabin;
+}
+
+double Plant::legEncoderLengthM(int i) const {
+    return valid(i) ? legs_[i].encoderLengthM() : kNaN;
+}
+
+bool Plant::beamBlocked(const Vec3& fromM, const Vec3& toM, double clearanceM) const {
+    for (int i = 0; i < kCableCount; ++i) {
+        const CableSample& c = cables_.sample(i);
+        const double horizontalN = std::hypot(c.forceOnCabinN.x(), c.forceOnCabinN.y());
+        if (cableNearSegment(c.anchorGlobalM, cables_.towerTopM(i),
+                             parameters_.cables[i].weightNPerM, horizontalN, fromM, toM,
+                             clearanceM))
+            return true;
+    }
+    return false;
+}
+
+Transform Plant::feedGlobal() const {
+    return cabinPose() * parameters_.baseInCabin * poseToTransform(platform_.pose());
+}
+
+double Plant::trueUnstretchedM(int i, double payOutM) const {
+    return (lengthsAtZeroM_[i] + parameters_.cableZeroOffsetM[i] + payOutM) *
+           (1.0 + parameters_.beddingInStrain[i]);
+}
+
 // --- start ------------------------------------------------------------------------------
 
 PlantSettleResult Plant::settle(const std::array<double, kCableCount>& lengthsAtMotorZeroM,
@@ -122,7 +152,7 @@ PlantSettleResult Plant::settle(const std::array<double, kCableCount>& lengthsAt
     for (int i = 0; i < kLegCount; ++i) legs_[i].reset(legLengthsM[i], 0.0);
     for (int i = 0; i < kCableCount; ++i) {
         lengthsAtZeroM_[i] = lengthsAtMotorZeroM[i];
-        lengthsM_[i] = lengthsAtMotorZeroM[i] + parameters_.cableZeroOffsetM[i];
+        lengthsM_[i] = trueUnstretchedM(i, 0.0);
         if (!std::isfinite(lengthsM_[i]) || !(lengthsM_[i] > 0.0)) {
             result.reason = "a cable length is not positive";
             return result;
@@ -216,7 +246,8 @@ PlantSettleResult Plant::settle(const std::array<double, kCableCount>& lengthsAt
     }
     // The legs' static forces at the settled attitude.
     platform_.update(trueLegLengths(), legRates(), dt_,
-                     rotation_.transpose() * Vec3(0.0, 0.0, -gravityMPerS2_));
+                     massModel_.baseInCabin().linear().transpose() *
+                         (rotation_.transpose() * Vec3(0.0, 0.0, -gravityMPerS2_)));
     cables_.evaluate(position_, rotation_, velocity_, omega_, lengthsM_, cableForceN_,
                      cableMomentNm_);
     computeAcceleration();
@@ -246,20 +277,22 @@ void Plant::stepOnce() {
     std::array<double, kCableCount> lengthsEnd{};
     for (int i = 0; i < kCableCount; ++i) {
         winches_[i].step(t0, cables_.sample(i).tensionTowerN);
-        lengthsEnd[i] =
-            lengthsAtZeroM_[i] + parameters_.cableZeroOffsetM[i] + winches_[i].payOutM();
+        lengthsEnd[i] = trueUnstretchedM(i, winches_[i].payOutM());
     }
     for (LegActuator& leg : legs_) leg.step(t0);
-    // The base frame has the cabin's axes (T_base is a translation, Config::StewartConfig).
-    const Vec3 gravityInBase = rotation_.transpose() * Vec3(0.0, 0.0, -gravityMPerS2_);
+    // The true base frame is turned slightly in the cabin (PlantParameters::baseInCabin).
+    const Mat3& baseRotation = massModel_.baseInCabin().linear();
+    const Vec3 gravityInBase =
+        baseRotation.transpose() * (rotation_.transpose() * Vec3(0.0, 0.0, -gravityMPerS2_));
     if (platform_.update(trueLegLengths(), legRates(), dt_, gravityInBase)) {
         if (platform_.moving()) {
             moving_ = massModel_.movingInCabin(platform_.pose().head<3>(), platform_.rotation());
             updateMass();
         }
-        const Vec3& origin = massModel_.baseOriginInCabinM();
-        dynamicForceBodyN_ = platform_.dynamicForceN();
-        dynamicMomentBodyNm_ = platform_.dynamicMomentNm() + origin.cross(dynamicForceBodyN_);
+        const Vec3 origin = massModel_.baseInCabin().translation();
+        dynamicForceBodyN_ = baseRotation * platform_.dynamicForceN();
+        dynamicMomentBodyNm_ =
+            baseRotation * platform_.dynamicMomentNm() + origin.cross(dynamicForceBodyN_);
         for (int i = 0; i < kLegCount; ++i)
             legs_[i].checkForce(platform_.legForcesN()[i], legForceLimitN_);
     }
@@ -398,9 +431,6 @@ bool Plant::cableSlack(int i) const {
 bool Plant::cableFailed(int i) const {
     return valid(i) && cables_.sample(i).failed;
 }
-double Plant::legEncoderLengthM(int i) const {
-    return valid(i) ? legs_[i].encoderLengthM() : kNaN;
-}
 
 PlantSnapshot Plant::snapshot() const {
     PlantSnapshot s;
@@ -425,6 +455,7 @@ PlantSnapshot Plant::snapshot() const {
     }
     s.legForceN = platform_.legForcesN();
     s.platformPose = platform_.pose();
+    s.feedGlobal = feedGlobal();
     s.windVelocityMPerS = wind_.velocityMPerS();
     s.windForceN = windForceN_;
     return s;

@@ -9,7 +9,10 @@
 //   positions and the true unstretched lengths, with a dashpot along each chord. The cables'
 //   own waves are not simulated (assumption of DESIGN §3.10).
 // - Unstretched length of cable i: L0_i = (length the controller believes at encoder zero,
-//   given to settle()) + the plant's zero offset + true drum radius x motor angle / gear ratio.
+//   given to settle()) + the plant's zero offset + true winding radius x motor angle / gear
+//   ratio, all times (1 + the cable's bedding-in strain).
+// - The Stewart platform is the plant's own (PlantParameters::stewartGeometry, baseInCabin):
+//   forward kinematics, load and the feed's truth use it; the tracker sees targetPose().
 // - Winches: WinchServo (position loop, speed and torque limits, brake). Legs: LegActuator
 //   (second-order servo with the catalogue limits, stroke ends, overload trip). The platform's
 //   pose, twist and reaction wrench on the cabin: PlatformLoad (core forward kinematics and
@@ -94,6 +97,9 @@ struct PlantSnapshot {
     std::array<bool, kLegCount> legTripped{};
     std::array<bool, kLegCount> legStuck{};
     Vec6 platformPose = Vec6::Zero();  ///< in the base frame
+    /// The feed platform's true pose, global: cabin x the plant's own base registration x
+    /// platform (forward kinematics on the plant's own joints).
+    Transform feedGlobal = Transform::Identity();
     Vec3 windVelocityMPerS = Vec3::Zero();
     Vec3 windForceN = Vec3::Zero();
 };
@@ -118,7 +124,12 @@ class Plant final : public PlantPort {
     double legLengthM(int i) const override;
     double legForceN(int i) const override;
     void setLegsEnabled(bool enabled) override;
+    double legEncoderLengthM(int i) const override;
     Transform cabinPose() const override;
+    /// The cabin with the plant's own target registration (PlantParameters::targetInCabin).
+    Transform targetPose() const override;
+    /// Whether a cable (its sagging parabola) passes within clearanceM of the segment.
+    bool beamBlocked(const Vec3& fromM, const Vec3& toM, double clearanceM) const override;
 
     // --- start ---
     /// Power-up at rest in static equilibrium: motor angles zero with the controller
@@ -172,8 +183,8 @@ class Plant final : public PlantPort {
     double unstretchedLengthM(int i) const;
     bool cableSlack(int i) const;
     bool cableFailed(int i) const;
-    double legEncoderLengthM(int i) const;
     const Vec6& platformPose() const { return platform_.pose(); }
+    Transform feedGlobal() const;
     const Vec3& windForceN() const { return windForceN_; }
     PlantSnapshot snapshot() const;
     PlantEnergy energy() const;
@@ -205,6 +216,8 @@ class Plant final : public PlantPort {
     void computeAcceleration();
     Vec6 trueLegLengths() const;
     Vec6 legRates() const;
+    /// True unstretched length of cable i at this pay-out (zero offset, bedding-in).
+    double trueUnstretchedM(int i, double payOutM) const;
 
     PlantParameters parameters_;
     StewartGeometry geometry_;

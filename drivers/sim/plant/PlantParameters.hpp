@@ -7,6 +7,8 @@
 
 #include "core/catenary/ElasticCatenary.hpp"
 #include "core/config/Config.hpp"
+#include "core/geometry/Pose.hpp"
+#include "core/stewart/StewartGeometry.hpp"
 #include "drivers/sim/plant/PlantSettings.hpp"
 
 namespace m3::sim {
@@ -30,13 +32,33 @@ struct PlantParameters {
     std::array<double, kLegCount> legZeroOffsetM{};
     double cabinMassKg = 0.0;       ///< the cabin alone (the platform's masses stay nominal)
     Vec3 cabinCogM = Vec3::Zero();  ///< the cabin alone, cabin frame
+    /// True joint positions minus nominal: base joints in the base frame, platform joints in
+    /// the platform frame.
+    std::array<Vec3, kLegCount> baseJointOffsetM{};
+    std::array<Vec3, kLegCount> platformJointOffsetM{};
+    /// True pose of the Stewart base frame in the cabin frame (nominal: the configured
+    /// translation, no rotation).
+    Transform baseInCabin = Transform::Identity();
+    /// True pose of the tracker target's frame in the cabin frame (nominal: identity).
+    Transform targetInCabin = Transform::Identity();
+    /// Permanent strain of each cable: L0_true = (believed + zero offset + pay-out) (1 + it).
+    std::array<double, kCableCount> beddingInStrain{};
+
+    /// The Stewart platform as built: the nominal layout with the joint offsets.
+    StewartGeometry stewartGeometry() const;
 
     /// Copies `nominal` and perturbs it with GaussianSource(seed) (mt19937_64), each error a normal
     /// deviate of the configured sigma, drawn in this fixed order: per cable k = 0..5 the
     /// weight factor, the stiffness factor, the tower top's x, y, z, the drum radius factor and
     /// the zero offset; then the cabin mass factor, the CoG's x, y, z; then per leg its zero
-    /// offset. Relative factors are clamped to [0.5, 1.5] (never reached with sane sigmas).
-    /// seed 0 means "no errors": the machine is exactly nominal (for tests).
+    /// offset; then (added later, so older seeds keep the draws above) per leg the base
+    /// joint's x, y, z, per leg the platform joint's x, y, z, the base registration's
+    /// translation x, y, z and rotation x, y, z (a rotation vector), the target registration's
+    /// likewise, the shared winding radius bias factor, the shared rope modulus bias factor,
+    /// and per cable the bedding-in strain. The drum radius is the winding radius, bare drum
+    /// plus errors.windingRadiusOffsetM, times the winch's own and the shared factor.
+    /// Relative factors are clamped to [0.5, 1.5] (never reached with sane sigmas).
+    /// seed 0 means "no errors": the machine is exactly nominal (for tests), bare drum included.
     /// Throws std::invalid_argument when settings.validate() fails.
     static PlantParameters draw(const Config& nominal, const PlantSettings& settings,
                                 std::uint64_t seed);

@@ -35,6 +35,18 @@ std::string PlantSettings::validate() const {
     c.check("errors.cog_offset_sigma_m", errors.cogOffsetSigmaM, 0.0, 0.2);
     c.check("errors.winch_zero_offset_sigma_m", errors.winchZeroOffsetSigmaM, 0.0, 1.0);
     c.check("errors.leg_zero_offset_sigma_m", errors.legZeroOffsetSigmaM, 0.0, 0.005);
+    c.check("errors.stewart_joint_sigma_m", errors.stewartJointSigmaM, 0.0, 0.005);
+    c.check("errors.base_registration_sigma_m", errors.baseRegistrationSigmaM, 0.0, 0.01);
+    c.check("errors.base_registration_sigma_deg", errors.baseRegistrationSigmaDeg, 0.0, 1.0);
+    c.check("errors.target_registration_sigma_m", errors.targetRegistrationSigmaM, 0.0, 0.01);
+    c.check("errors.target_registration_sigma_deg", errors.targetRegistrationSigmaDeg, 0.0, 1.0);
+    c.check("errors.winding_radius_offset_m", errors.windingRadiusOffsetM, 0.0, 0.1);
+    c.check("errors.winding_radius_bias_sigma_fraction", errors.windingRadiusBiasSigmaFraction, 0.0,
+            0.05);
+    c.check("errors.rope_modulus_bias_sigma_fraction", errors.ropeModulusBiasSigmaFraction, 0.0,
+            0.3);
+    c.check("errors.bedding_in_strain_mean", errors.beddingInStrainMean, 0.0, 0.01);
+    c.check("errors.bedding_in_strain_sigma", errors.beddingInStrainSigma, 0.0, 0.005);
 
     c.check("wind.mean_speed_m_per_s", wind.meanSpeedMPerS, 0.0, 60.0);
     c.check("wind.towards_azimuth_deg", wind.towardsAzimuthDeg, -360.0, 360.0);

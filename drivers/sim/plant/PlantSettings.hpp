@@ -19,6 +19,29 @@ struct PlantErrorSettings {
     double cogOffsetSigmaM = 0.01;              ///< the cabin's centre of gravity, per axis
     double winchZeroOffsetSigmaM = 0.01;        ///< cable length at encoder zero (homing error)
     double legZeroOffsetSigmaM = 0.05e-3;       ///< leg length at its encoder zero
+
+    // Drawn after the fields above (PlantParameters::draw keeps the older draws' order).
+    /// Each base and platform joint's position, per axis (joint machining and assembly).
+    double stewartJointSigmaM = 0.1e-3;
+    /// The Stewart base frame's pose in the cabin frame: translation per axis, rotation per axis.
+    double baseRegistrationSigmaM = 0.1e-3;
+    double baseRegistrationSigmaDeg = 0.01;
+    /// The tracker target's frame in the cabin frame (the controller takes them as one).
+    double targetRegistrationSigmaM = 0.1e-3;
+    double targetRegistrationSigmaDeg = 0.01;
+    /// The rope winds on its centre line, the drum radius plus this (the rope's radius on a
+    /// single grooved layer). Not an error draw: the machine's geometry (seed 0 leaves it out).
+    double windingRadiusOffsetM = 0.00521;
+    /// Winding radius bias shared by all winches (groove depth, rope diameter tolerance,
+    /// flattening under tension), relative. The per-winch spread is drumRadiusSigmaFraction.
+    double windingRadiusBiasSigmaFraction = 0.003;
+    /// Rope modulus (EA) bias shared by all cables, relative; cableStiffnessSigmaFraction is
+    /// the per-cable spread on top.
+    double ropeModulusBiasSigmaFraction = 0.1;
+    /// Permanent (bedding-in, constructional) strain of each cable since its lengths were
+    /// calibrated: normal, mean and sigma, clamped at zero.
+    double beddingInStrainMean = 0.0002;
+    double beddingInStrainSigma = 0.0001;
 };
 
 /// Mean wind plus turbulence (Kaimal-like, first-order filtered white noise per component).
