@@ -20,10 +20,18 @@ inline Config fast50m() {
     return config;
 }
 
-/// Tracker without dropouts unless a test asks for them.
+/// Tracker without dropouts, systematic error, jitter or clock errors unless a test asks for
+/// them (white noise and latency as configured).
 inline SimSettings quietSettings() {
     SimSettings s;
     s.tracker.dropoutProbability = 0.0;
+    s.tracker.systematicMpeConstantM = 0.0;
+    s.tracker.systematicMpePerM = 0.0;
+    s.tracker.orientationSystematicArcsec = 0.0;
+    s.tracker.latencyJitterS = 0.0;
+    s.tracker.clockRateSigmaPpm = 0.0;
+    s.tracker.clockOffsetS = 0.0;
+    s.tracker.timestampJitterS = 0.0;
     return s;
 }
 

@@ -12,6 +12,7 @@
 #include "core/devices/DeviceUnits.hpp"
 #include "drivers/sim/SimSettingsLoader.hpp"
 #include "drivers/sim/SimWorld.hpp"
+#include "tests/drivers/PlantWorld.hpp"
 #include "tests/drivers/plant_test_support.hpp"
 
 namespace m3::sim::test {
@@ -27,55 +28,6 @@ using devices::PulseCommand;
 using devices::StewartFeedback;
 
 constexpr double kRadPerPulse = 2.0 * kPi / 2500.0;
-
-Plant settledPlant(const Config& config, const PlannedStart& start, const SimSettings& settings) {
-    Plant plant(PlantParameters::draw(config, settings.plant, settings.seed));
-    const PlantSettleResult r = plant.settle(start.lengthsM, start.homeLegsM, start.cabinPose);
-    EXPECT_TRUE(r.ok) << r.reason;
-    return plant;
-}
-
-/// The shipped 50 m world (its plant section: seed 1, 1.2 m/s wind) unless told otherwise.
-struct PlantWorld {
-    explicit PlantWorld(SimSettings s = loadSimSettings(std::string(M3_SOURCE_DIR) +
-                                                        "/resources/config/fast50m.yaml"))
-        : config(fiftyMetreConfig()),
-          start(plannedStart(config)),
-          settings(s),
-          plant(settledPlant(config, start, settings)),
-          world(
-              plant, [this](double dtS) { plant.step(dtS); }, config, settings) {}
-
-    void activateAll() {
-        ASSERT_TRUE(world.cableDrives().configure().ok());
-        ASSERT_TRUE(world.cableDrives().activate().ok());
-        ASSERT_TRUE(world.stewartController().configure().ok());
-        ASSERT_TRUE(world.stewartController().activate().ok());
-        ASSERT_TRUE(world.poseTracker().configure().ok());
-        ASSERT_TRUE(world.poseTracker().activate().ok());
-    }
-
-    void homeLegs() {
-        SimStewartController& legs = world.stewartController();
-        ASSERT_TRUE(legs.enable().ok());
-        ASSERT_TRUE(legs.home().ok());
-        StewartFeedback f;
-        for (int k = 0; k < 20000; ++k) {
-            world.step();
-            ASSERT_TRUE(legs.read(f).ok());
-            ASSERT_EQ(legs.status().state, LifecycleState::Active)
-                << legs.status().errorReason.c_str();
-            if (f.homing == devices::HomingState::Homed) return;
-        }
-        FAIL() << "homing did not finish in 20 s";
-    }
-
-    Config config;
-    PlannedStart start;
-    SimSettings settings;
-    Plant plant;
-    SimWorld world;
-};
 
 TEST(DevicesOnThePlant, PulsesTurnTheTrueWinchAndPayOutTheTrueDrum) {
     PlantWorld w;
@@ -104,9 +56,13 @@ TEST(DevicesOnThePlant, PulsesTurnTheTrueWinchAndPayOutTheTrueDrum) {
     // ...and the true drum pays out its own radius x angle: not quite the nominal 20 mm.
     const double drumRadiusM = w.plant.parameters().drumRadiusM[0];
     const double paidOut = w.plant.unstretchedLengthM(0) - lengthBefore;
-    EXPECT_NEAR(paidOut, drumRadiusM * turned / w.config.winch.gearRatio, 1e-9);
-    EXPECT_NEAR(paidOut, 0.02, 0.02 * 0.005);  // drum radius sigma 0.1 %
-    EXPECT_NE(drumRadiusM, w.config.winch.drumDiameterM / 2);
+    // The unstretched length grows by the pay-out times (1 + the cable's bedding-in strain).
+    const double strain = w.plant.parameters().beddingInStrain[0];
+    EXPECT_NEAR(paidOut, drumRadiusM * turned / w.config.winch.gearRatio * (1.0 + strain), 1e-9);
+    // The rope winds on its centre, 0.2 + 0.00521 m: 2.6 % more than the controller's 20 mm,
+    // within 3 sigma of the winding bias (0.3 %) and spread (0.1 %) and the strain.
+    EXPECT_NEAR(paidOut, 0.02 * 0.20521 / 0.2, 0.02 * 3.0 * std::hypot(0.003, 0.001) + 0.02 * 5e-4);
+    EXPECT_GT(paidOut, 0.02 * 1.015);
     // The drive feels the cable: tension x r / 60, a few N·m, far from the alarm.
     EXPECT_GT(w.plant.winchMotorTorqueNm(0), 1.0);
     EXPECT_LT(w.plant.winchMotorTorqueNm(0), 23.8);
@@ -173,7 +129,16 @@ TEST(DevicesOnThePlant, LegsHomeAndFollowTheStreamWithTheHomingErrorInvisible) {
 }
 
 TEST(DevicesOnThePlant, TrackerSamplesTheMovingCabinWithItsNoiseAndLatency) {
-    PlantWorld w;
+    // White noise alone here (the slow errors have their own tests): the samples fall between
+    // the plant's steps, at the pose interpolated there.
+    SimSettings quiet =
+        loadSimSettings(std::string(M3_SOURCE_DIR) + "/resources/config/fast50m.yaml");
+    quiet.tracker.dropoutProbability = 0.0;
+    quiet.tracker.systematicMpeConstantM = quiet.tracker.systematicMpePerM = 0.0;
+    quiet.tracker.orientationSystematicArcsec = 0.0;
+    quiet.tracker.latencyJitterS = quiet.tracker.clockOffsetS = 0.0;
+    quiet.tracker.timestampJitterS = 0.0;
+    PlantWorld w(quiet);
     w.activateAll();
     // Pay out 50 mm of cable 1 over the run: the cabin moves by millimetres.
     PulseCommand c;
@@ -185,7 +150,7 @@ TEST(DevicesOnThePlant, TrackerSamplesTheMovingCabinWithItsNoiseAndLatency) {
     std::uint64_t last = 0;
     while (samples.size() < 6000) {
         w.world.step();
-        truth.push_back(w.plant.cabinPose());
+        truth.push_back(w.plant.targetPose());
         PoseSample s;
         if (!w.world.poseTracker().latest(s).ok() || s.sequence == last) continue;
         last = s.sequence;
@@ -194,10 +159,16 @@ TEST(DevicesOnThePlant, TrackerSamplesTheMovingCabinWithItsNoiseAndLatency) {
     Vec3 sum = Vec3::Zero(), sumSq = Vec3::Zero();
     double travelM = 0.0;
     for (const PoseSample& s : samples) {
-        EXPECT_NEAR(s.receivedS - s.timestampS, 0.004, 1e-9);
-        const auto step = static_cast<std::size_t>(std::llround(s.timestampS / dt));
-        ASSERT_GE(step, 1u);
-        const Transform& at = truth[step - 1];  // the pose of the sample's time stamp
+        // Delivered at the first plant step at least 4 ms after its instant.
+        EXPECT_GE(s.receivedS - s.timestampS, 0.004 - 1e-9);
+        EXPECT_LT(s.receivedS - s.timestampS, 0.004 + dt + 1e-9);
+        const double steps = s.timestampS / dt;
+        const auto after = static_cast<std::size_t>(std::ceil(steps - 1e-9));
+        ASSERT_GE(after, 2u);
+        const double f = steps - static_cast<double>(after - 1);  // truth[k] is at (k + 1) dt
+        Transform at = Transform::Identity();
+        at.translation() = (1.0 - f) * truth[after - 2].translation() +
+                           f * truth[after - 1].translation();
         const Vec3 e = s.positionM - at.translation();
         sum += e;
         sumSq += e.cwiseProduct(e);

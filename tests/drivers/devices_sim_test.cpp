@@ -147,8 +147,9 @@ TEST(SimStewartController, HomingSetsTheZeroAtTheRetractedEnd) {
     EXPECT_TRUE(f.axisFaults[0] & devices::axis_fault::kNotHomed);
     const double start = w.world.timeS();
     w.homeLegs();
-    // From mid-stroke (0.5271 m) to 0.4001 m at 20 mm/s: 6.35 s, plus settling.
-    EXPECT_NEAR(w.world.timeS() - start, 0.127 / 0.02, 0.2);
+    // From mid-stroke (0.5271 m) to 0.4001 m at 20 mm/s: 6.35 s, plus two rests of 0.1 s
+    // (SimStewartController::kHomingSettleS) and the settling before them.
+    EXPECT_NEAR(w.world.timeS() - start, 0.127 / 0.02 + 2 * 0.1, 0.05);
     ASSERT_TRUE(w.legs().read(f).ok());
     for (int i = 0; i < kLegCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -330,7 +331,9 @@ TEST(SimPoseTracker, DeliversThePoseFromLatencyEarlier) {
         if (!w.tracker().latest(s).ok() || s.sequence == last) continue;
         last = s.sequence;
         // The pose is the one of its time stamp, which is 12 ms before it arrived.
-        EXPECT_NEAR(s.receivedS - s.timestampS, 0.012, 1e-9);
+        // Samples fall between plant steps: delivered at the first step 12 ms after.
+        EXPECT_GE(s.receivedS - s.timestampS, 0.012 - 1e-9);
+        EXPECT_LT(s.receivedS - s.timestampS, 0.013 + 1e-9);
         EXPECT_NEAR(s.positionM.x(), speed * (s.timestampS - 0.001),
                     1e-12);  // pose set a step before
         EXPECT_LT(s.positionM.x(), speed * (w.world.timeS() - 0.012));

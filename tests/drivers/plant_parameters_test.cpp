@@ -85,7 +85,12 @@ TEST_F(PlantParametersTest, TheSameSeedIsTheSameMachineAndTheSameTrajectory) {
 TEST_F(PlantParametersTest, ErrorsHaveTheConfiguredSpread) {
     // 4000 machines. Pooled per-cable errors have 24000 samples (std good to 0.5 %), the
     // cabin's 4000 (1.1 %); 5 % tolerance on the std, 4 standard errors on the mean.
-    const PlantSettings settings;
+    // The older draws alone: the shared biases and the rope-centre winding (tested in
+    // plant_machine_test) off, so that every ratio is the per-cable or per-winch error.
+    PlantSettings settings;
+    settings.errors.windingRadiusOffsetM = 0.0;
+    settings.errors.windingRadiusBiasSigmaFraction = 0.0;
+    settings.errors.ropeModulusBiasSigmaFraction = 0.0;
     const PlantErrorSettings& e = settings.errors;
     const int machines = 4000;
     std::vector<double> weight, stiffness, tower, drum, zero, mass, cog, leg;
