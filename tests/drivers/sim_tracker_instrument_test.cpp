@@ -82,7 +82,7 @@ TEST(TrackerInstrument, SystematicErrorHasItsSigmaAndTimeConstant) {
 TEST(TrackerInstrument, LatencyJittersWithinItsBoundsAndKeepsTheOrder) {
     SimSettings settings = noiseless();
     settings.tracker.latencyS = 0.004;
-    settings.tracker.latencyJitterS = 0.002;
+    settings.tracker.latencyJitterS = 0.005;  // above the 3 ms period: would overtake
     TestWorld w(settings);
     w.activateAll();
     const std::vector<PoseSample> s = delivered(w, 3000);
@@ -97,10 +97,11 @@ TEST(TrackerInstrument, LatencyJittersWithinItsBoundsAndKeepsTheOrder) {
             EXPECT_GT(s[k].timestampS, s[k - 1].timestampS);
         }
     }
-    // latency + [0, jitter], delivered at the next 1 ms plant step.
+    // latency + [0, jitter], delivered at the next 1 ms plant step, never before the sample
+    // ahead of it (which can only hold it back by less than the jitter).
     EXPECT_GE(lo, 0.004 - 1e-9);
-    EXPECT_LT(hi, 0.004 + 0.002 + 0.001 + 1e-9);
-    EXPECT_GT(hi - lo, 0.002);  // the jitter is there
+    EXPECT_LT(hi, 0.004 + 0.005 + 0.001 + 1e-9);
+    EXPECT_GT(hi - lo, 0.004);  // the jitter is there
 }
 
 TEST(TrackerInstrument, TimeStampsCarryTheClocksOffset) {
