@@ -257,7 +257,6 @@ void SimPoseTracker::update() {
     const double now = nowS();
     currentTarget_ = plant_.targetPose();
     if (now + kTimeEpsilonS >= nextMeasureS_) {
-        const EffectiveFaults f = faults_.effective(FaultDevice::PoseTracker, kAllChannels, now);
         // Cycles further back than one plant step (a long advance between updates) have no
         // state to interpolate from: they count as lost.
         while (nextMeasureS_ < previousTimeS_ - kTimeEpsilonS) {
@@ -265,6 +264,9 @@ void SimPoseTracker::update() {
             ++sequence_;
         }
         while (nextMeasureS_ <= now + kTimeEpsilonS) {
+            // Faults as they stand at the sample's own instant (a drift, a window's edge).
+            const EffectiveFaults f =
+                faults_.effective(FaultDevice::PoseTracker, kAllChannels, nextMeasureS_);
             measure(nextMeasureS_, interpolatedTarget(nextMeasureS_), f);
             nextMeasureS_ += periodS_;
         }

@@ -11,7 +11,8 @@
 
 namespace m3::sim::test {
 
-inline Plant settledPlant(const Config& config, const PlannedStart& start, const SimSettings& settings) {
+inline Plant settledPlant(const Config& config, const PlannedStart& start,
+                          const SimSettings& settings) {
     Plant plant(PlantParameters::draw(config, settings.plant, settings.seed));
     const PlantSettleResult r = plant.settle(start.lengthsM, start.homeLegsM, start.cabinPose);
     EXPECT_TRUE(r.ok) << r.reason;

@@ -318,10 +318,13 @@ TEST(FaultDelayed, TrackerSamplesArriveLater) {
     w.world.advance(0.4);
     PoseSample p;
     ASSERT_TRUE(w.tracker().latest(p).ok());
-    EXPECT_NEAR(p.receivedS - p.timestampS, 0.004, 1e-9);  // the configured latency
+    // The configured latency, delivered at the first 1 ms plant step after it.
+    EXPECT_GE(p.receivedS - p.timestampS, 0.004 - 1e-9);
+    EXPECT_LT(p.receivedS - p.timestampS, 0.005 + 1e-9);
     w.world.advance(0.5);
     ASSERT_TRUE(w.tracker().latest(p).ok());
-    EXPECT_NEAR(p.receivedS - p.timestampS, 0.054, 1e-9);  // plus the fault's 50 ms
+    EXPECT_GE(p.receivedS - p.timestampS, 0.054 - 1e-9);  // plus the fault's 50 ms
+    EXPECT_LT(p.receivedS - p.timestampS, 0.055 + 1e-9);
 }
 
 TEST(FaultDelayed, EncoderFeedbackFromDelayEarlier) {

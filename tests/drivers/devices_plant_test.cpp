@@ -167,8 +167,8 @@ TEST(DevicesOnThePlant, TrackerSamplesTheMovingCabinWithItsNoiseAndLatency) {
         ASSERT_GE(after, 2u);
         const double f = steps - static_cast<double>(after - 1);  // truth[k] is at (k + 1) dt
         Transform at = Transform::Identity();
-        at.translation() = (1.0 - f) * truth[after - 2].translation() +
-                           f * truth[after - 1].translation();
+        at.translation() =
+            (1.0 - f) * truth[after - 2].translation() + f * truth[after - 1].translation();
         const Vec3 e = s.positionM - at.translation();
         sum += e;
         sumSq += e.cwiseProduct(e);

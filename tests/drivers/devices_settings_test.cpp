@@ -103,7 +103,9 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
     for (int n = 1; std::getline(in, line); ++n) {
         if (n <= plantLine || line.empty() || line[0] == '#') continue;
         const std::size_t colon = line.find(':');
-        if (line.rfind("  ", 0) != 0 || colon == std::string::npos || line[2] == '#') continue;
+        const std::size_t first = line.find_first_not_of(' ');
+        if (line.rfind("  ", 0) != 0 || colon == std::string::npos || line[first] == '#')
+            continue;  // comments at any indentation
         const bool leaf = line.rfind("    ", 0) == 0;
         const std::string key =
             line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
@@ -124,7 +126,7 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
         }
         ++checked;
     }
-    EXPECT_EQ(checked, 35);  // seed + 27 plant fields + 7 tracker fields
+    EXPECT_EQ(checked, 57);  // seed + 37 plant fields + 19 tracker fields
 }
 
 TEST(SimSettingsLoader, ErrorsReadLikeTheCoreLoaders) {

@@ -157,11 +157,11 @@ TEST(PlantMachine, TheFeedTruthUsesThePlantsOwnStewartGeometry) {
     Transform nominalBase = Transform::Identity();
     nominalBase.translation() = w.config.stewart.baseOriginInCabinM;
     const Transform believed = plant.cabinPose() * nominalBase * poseToTransform(pose);
-    const Vec3 offset = plant.cabinRotation().transpose() *
-                        (s.feedGlobal.translation() - believed.translation());
-    const Vec3 predicted = (p.baseInCabin.translation() - w.config.stewart.baseOriginInCabinM) +
-                           (p.baseInCabin.linear() - Mat3::Identity()) *
-                               poseToTransform(pose).translation();
+    const Vec3 offset =
+        plant.cabinRotation().transpose() * (s.feedGlobal.translation() - believed.translation());
+    const Vec3 predicted =
+        (p.baseInCabin.translation() - w.config.stewart.baseOriginInCabinM) +
+        (p.baseInCabin.linear() - Mat3::Identity()) * poseToTransform(pose).translation();
     EXPECT_LT((offset - predicted).norm(), 1e-9);
     EXPECT_GT(offset.norm(), 1e-5);
     // The tracker's target is the cabin with its own registration.

@@ -168,11 +168,13 @@ TEST(TrackerInstrument, ACableAcrossTheBeamBreaksTheLock) {
         const Plant& plant = probe.plant;
         const CableSample& c = plant.cables().sample(0);
         const Vec3 top = plant.cables().towerTopM(0);
-        const double spanM = std::hypot(top.x() - c.anchorGlobalM.x(), top.y() - c.anchorGlobalM.y());
+        const double spanM =
+            std::hypot(top.x() - c.anchorGlobalM.x(), top.y() - c.anchorGlobalM.y());
         const double horizontalN = std::hypot(c.forceOnCabinN.x(), c.forceOnCabinN.y());
         // Cable 0's lowest sag, at mid-span: w l^2 / (8 H) below the chord.
         throughM = 0.5 * (c.anchorGlobalM + top);
-        throughM.z() -= plant.parameters().cables[0].weightNPerM * spanM * spanM / (8.0 * horizontalN);
+        throughM.z() -=
+            plant.parameters().cables[0].weightNPerM * spanM * spanM / (8.0 * horizontalN);
         targetM = plant.targetPose().translation();
         sidewaysM = (throughM - targetM).cross(Vec3::UnitZ()).normalized();
     }
