@@ -35,7 +35,10 @@ class SimStewartController final : public devices::StewartController {
     /// Band at each stroke end in which the limit switch reports (m).
     static constexpr double kLimitSwitchBandM = 0.2e-3;
     /// Homing is done when, with the references at the end, no leg has moved more than this
-    /// for kHomingSettleS.
+    /// for kHomingSettleS: a sixth of an encoder count (0.61 um) in 0.1 s. The zero is set
+    /// there, so a leg still creeping onto the end would read below it at once: with the
+    /// leg servo at 8 Hz (decay time 1 / (zeta omega) = 28 ms) the former 2 um in 50 ms
+    /// (40 um/s) let a leg go on by about a micrometre, one or two counts below the zero.
     static constexpr double kHomingToleranceM = 0.1e-6;
     static constexpr double kHomingSettleS = 0.1;
 
