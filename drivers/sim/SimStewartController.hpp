@@ -35,10 +35,12 @@ class SimStewartController final : public devices::StewartController {
     /// Band at each stroke end in which the limit switch reports (m).
     static constexpr double kLimitSwitchBandM = 0.2e-3;
     /// Homing is done when, with the references at the end, no leg has moved more than this
-    /// for kHomingSettleS: several periods of the legs' servo (8-10 Hz on the full-scale
-    /// platform), so that a leg still ringing is not taken as at rest (over 0.05 s a leg could
-    /// pass at the turn of its swing and set its zero a count off its rest).
-    static constexpr double kHomingToleranceM = 2e-6;
+    /// for kHomingSettleS: a sixth of an encoder count (0.61 um) over several periods of the
+    /// legs' servo (8-10 Hz on the full-scale platform). The zero is set there, so a leg
+    /// still creeping onto the end would read below it at once (with the servo at 8 Hz, decay
+    /// time 28 ms, the former 2 um in 50 ms let a leg go on by one or two counts), and a leg
+    /// still ringing could pass at the turn of its swing.
+    static constexpr double kHomingToleranceM = 0.1e-6;
     static constexpr double kHomingSettleS = 0.5;
 
     SimStewartController(PlantPort& plant, const Config& config, const FaultBook& faults,

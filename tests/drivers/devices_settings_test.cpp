@@ -128,8 +128,9 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
         }
         ++checked;
     }
-    // seed + 34 plant fields (27 + wind.gust_spectrum, 3 cables, 3 towers) + 7 tracker fields
-    EXPECT_EQ(checked, 42);
+    // seed + 44 plant fields (27 + 10 of the machine's own build + wind.gust_spectrum,
+    // 3 cables, 3 towers) + 19 tracker fields
+    EXPECT_EQ(checked, 64);
 }
 
 TEST(SimSettingsLoader, ErrorsReadLikeTheCoreLoaders) {

@@ -332,7 +332,9 @@ TEST(SimPoseTracker, DeliversThePoseFromLatencyEarlier) {
         if (!w.tracker().latest(s).ok() || s.sequence == last) continue;
         last = s.sequence;
         // The pose is the one of its time stamp, which is 12 ms before it arrived.
-        EXPECT_NEAR(s.receivedS - s.timestampS, 0.012, 1e-9);
+        // Samples fall between plant steps: delivered at the first step 12 ms after.
+        EXPECT_GE(s.receivedS - s.timestampS, 0.012 - 1e-9);
+        EXPECT_LT(s.receivedS - s.timestampS, 0.013 + 1e-9);
         EXPECT_NEAR(s.positionM.x(), speed * (s.timestampS - 0.001),
                     1e-12);  // pose set a step before
         EXPECT_LT(s.positionM.x(), speed * (w.world.timeS() - 0.012));
