@@ -146,7 +146,7 @@ void addPlantCommand(CLI::App& app, Context& context) {
             if (stepCable >= 0 && !stepped && t >= 1.0) {
                 plant.advanceTo(1.0);
                 const double motorRad =
-                    stepM * config.winch.gearRatio / (0.5 * config.winch.drumDiameterM);
+                    stepM * config.winch.gearRatio / (0.5 * config.winch.payOutDiameterM());
                 plant.setWinchReference(stepCable, motorRad, 0.0);
                 stepped = true;
             }

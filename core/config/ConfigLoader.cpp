@@ -285,6 +285,9 @@ class Parser {
     }
 
     void derive(Config& config) const {
+        // The rope winds on its centre line: one turn pays out pi (drum + rope diameter).
+        if (given_.count("winch.winding_diameter_m") == 0)
+            config.winch.windingDiameterM = config.winch.drumDiameterM + 2.0 * config.cable.radiusM;
         const double radiusM = config.towers.circleDiameterM / 2.0;
         for (int i = 0; i < kCableCount; ++i) {
             const double azimuthRad = degToRad(config.towers.firstAzimuthDeg + 60.0 * i);
@@ -325,7 +328,7 @@ class Parser {
         // The winch must hold T_max: rated torque through the reducer at the drum radius.
         const WinchConfig& winch = config.winch;
         const double winchForceN =
-            winch.ratedTorqueNm * winch.gearRatio / (winch.drumDiameterM / 2);
+            winch.ratedTorqueNm * winch.gearRatio / (winch.payOutDiameterM() / 2);
         if (cable.maxTensionN > winchForceN) {
             fail(lineOfField("cable.max_tension_N"), "cable.max_tension_N",
                  formatNumber(cable.maxTensionN) +
@@ -425,7 +428,7 @@ class Parser {
         requireBelow(jog.platformAccelMPerS2, "jog.platform_accel_m_per_s2", s.legMaxAccelMPerS2,
                      "stewart.leg_max_accel_m_per_s2", true);
         const double winchMaxSpeedMPerS =
-            winch.maxMotorRpm / 60.0 / winch.gearRatio * kPi * winch.drumDiameterM;
+            winch.maxMotorRpm / 60.0 / winch.gearRatio * kPi * winch.payOutDiameterM();
         if (jog.cableMaxSpeedMPerS > winchMaxSpeedMPerS ||
             jog.cabinMaxSpeedMPerS > winchMaxSpeedMPerS) {
             const std::string path = jog.cableMaxSpeedMPerS > winchMaxSpeedMPerS

@@ -222,6 +222,8 @@ std::vector<SectionSpec> buildSchema() {
         {"winch",
          {
              {"drum_diameter_m", M3_NUMBER(winch.drumDiameterM), positiveUpTo(20.0)},
+             {"winding_diameter_m", M3_NUMBER(winch.windingDiameterM), positiveUpTo(20.0),
+              P::Optional},
              {"gear_ratio", M3_NUMBER(winch.gearRatio), positiveUpTo(1e5)},
              {"encoder_pulses_per_rev", M3_NUMBER(winch.encoderPulsesPerRev), closed(1.0, 1e9),
               P::Required, true},
@@ -324,18 +326,17 @@ std::vector<SectionSpec> buildSchema() {
              {"deviation_filter_hz", M3_NUMBER(compensation.deviationFilterHz), closed(0.0, 100.0),
               P::Optional},
              {"deviation_filter_kind",
-              Access<std::string>{
-                  [](const Config& c) -> std::string {
-                      return c.compensation.deviationFilterKind ==
-                                     DeviationFilterKind::RampFollowing
-                                 ? "ramp_following"
-                                 : "low_pass";
-                  },
-                  [](Config& c, const std::string& v) {
-                      c.compensation.deviationFilterKind = v == "ramp_following"
-                                                               ? DeviationFilterKind::RampFollowing
-                                                               : DeviationFilterKind::LowPass;
-                  }},
+              Access<std::string>{[](const Config& c) -> std::string {
+                                      return c.compensation.deviationFilterKind ==
+                                                     DeviationFilterKind::RampFollowing
+                                                 ? "ramp_following"
+                                                 : "low_pass";
+                                  },
+                                  [](Config& c, const std::string& v) {
+                                      c.compensation.deviationFilterKind =
+                                          v == "ramp_following" ? DeviationFilterKind::RampFollowing
+                                                                : DeviationFilterKind::LowPass;
+                                  }},
               {},
               P::Optional,
               false,

@@ -104,6 +104,7 @@ stewart:
 
 winch:
   drum_diameter_m: 2.0          # estimate: ~43 rope diameters (D/d >= 40 for steel strand)
+  # winding_diameter_m: left out, derived: drum + rope diameter (2.046 m), what one turn pays out.
   gear_ratio: 500.0             # estimate: with the torque below, 1.2 MN at the drum
   encoder_pulses_per_rev: 2500  # estimate: as the 50 m model
   max_motor_rpm: 1500.0         # estimate: 3 rpm at the drum, 0.31 m/s of cable

@@ -111,6 +111,8 @@ stewart:
 
 winch:
   drum_diameter_m: 0.4         # paper / DESIGN §1
+  # winding_diameter_m: left out, derived: drum + rope diameter (0.41042 m), the rope's pitch
+  # diameter, what one turn pays out (the paper's 0.4 m is the bare drum).
   gear_ratio: 60.0             # paper / DESIGN §1: cycloidal reducer 1:60
   encoder_pulses_per_rev: 2500 # paper / DESIGN §1
   max_motor_rpm: 2000.0        # paper / DESIGN §1
@@ -328,7 +330,9 @@ plant:
     target_registration_sigma_m: 1.0e-4  # estimate: the 6-DOF target's seat on the cabin, as the base
     target_registration_sigma_deg: 0.01
     # The rope winds on its centre line: bare drum radius 0.200 m plus the rope radius 0.00521 m
-    # (cable.radius_m) = 0.2052 m, +2.6 %. One grooved layer: at most 20 turns (winch.max_drum_turns),
+    # (cable.radius_m) = 0.2052 m, +2.6 % on the bare drum; the controller pays out on that pitch
+    # diameter too (winch.winding_diameter_m, derived), so what it does not know is the bias and
+    # the spread below. One grooved layer: at most 20 turns (winch.max_drum_turns),
     # so no layer steps. Tower-top pulley left out: with the tower top at the pulley's crown, the
     # rope's arc on the pulley and the shift of its tangent point cancel to first order; what remains
     # is r (beta - sin beta), 0.7 mm at r = 0.1 m (estimate: D/d ~ 20 for the 10.4 mm rope) and a
