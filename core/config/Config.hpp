@@ -66,18 +66,18 @@ struct StewartConfig {
 
 struct WinchConfig {
     double drumDiameterM = 0.4;  ///< the bare drum
-    /// What one turn pays out: the rope's pitch diameter on the drum (its centre line), drum
-    /// plus rope diameter. Derived by the loader when not given; 0 here: the bare drum.
-    double windingDiameterM = 0.0;
-    double payOutDiameterM() const {
-        return windingDiameterM > 0.0 ? windingDiameterM : drumDiameterM;
-    }
     double gearRatio = 60.0;
     double encoderPulsesPerRev = 2500.0;
     double maxMotorRpm = 2000.0;
     double ratedTorqueNm = 23.8;
     double ratedPowerW = 5000.0;
     double maxDrumTurns = 20.0;
+    /// What one turn pays out: the rope's pitch diameter on the drum (its centre line), drum
+    /// plus rope diameter. Derived by the loader when not given; 0 here: the bare drum.
+    double windingDiameterM = 0.0;
+    double payOutDiameterM() const {
+        return windingDiameterM > 0.0 ? windingDiameterM : drumDiameterM;
+    }
 };
 
 struct TrackerConfig {

@@ -333,7 +333,7 @@ class Parser {
             fail(lineOfField("cable.max_tension_N"), "cable.max_tension_N",
                  formatNumber(cable.maxTensionN) +
                      " exceeds the winch's holding force, rated_torque_Nm x gear_ratio / "
-                     "(drum_diameter_m / 2) = " +
+                     "(winding_diameter_m / 2) = " +
                      formatNumber(winchForceN) + allowed("≤ " + formatNumber(winchForceN)));
         }
 

@@ -222,8 +222,11 @@ std::vector<SectionSpec> buildSchema() {
         {"winch",
          {
              {"drum_diameter_m", M3_NUMBER(winch.drumDiameterM), positiveUpTo(20.0)},
-             {"winding_diameter_m", M3_NUMBER(winch.windingDiameterM), positiveUpTo(20.0),
-              P::Optional},
+             // Written as what one turn pays out (a Config built in code may leave it 0).
+             {"winding_diameter_m",
+              Access<double>{[](const Config& c) { return c.winch.payOutDiameterM(); },
+                             [](Config& c, const double& v) { c.winch.windingDiameterM = v; }},
+              positiveUpTo(20.0), P::Optional},
              {"gear_ratio", M3_NUMBER(winch.gearRatio), positiveUpTo(1e5)},
              {"encoder_pulses_per_rev", M3_NUMBER(winch.encoderPulsesPerRev), closed(1.0, 1e9),
               P::Required, true},

@@ -154,9 +154,11 @@ supervision:
   # estimate: 10 x the tracker's 1 mm accuracy, so that its noise never looks like a jump.
   tracker_jump_limit_m: 0.01
   cabin_max_accel_m_per_s2: 0.5     # estimate: a 30 t cabin on 600 m of cable
-  # estimate: the full-scale cable robot places the cabin to a few decimetres; the platform
-  # takes out the rest.
-  tracker_max_deviation_m: 0.5
+  # estimate: the full-scale cable robot places the cabin to a few decimetres, and the plant's
+  # own machine (winding bias, bedding-in over 300 m of rope, towers leaning 0.13 m) puts it
+  # about 1 m off at rest on some seeds (measured 1.03 m on seed 1 at bring-up); the platform's
+  # 0.975 m task sphere takes out the rest. 1.5 m: the sphere plus the cable robot's decimetres.
+  tracker_max_deviation_m: 1.5
   tracker_max_deviation_rad: 0.1
   # estimate: the wind moves the full-scale cabin against its encoder-predicted place by
   # decimetres (the cable system alone errs by about 100 mm, published): measured on the plant

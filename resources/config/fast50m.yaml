@@ -22,6 +22,8 @@
 #                                      sky.weather optional, but all three of its fields or none
 #      observing.*                     defaults of core/config/Config.hpp (whole section optional)
 #      jog.*                           defaults of core/config/Config.hpp (whole section optional)
+#      compensation.*                  defaults of core/config/Config.hpp (whole section optional)
+#      winch.winding_diameter_m        derived: drum_diameter_m + 2 cable.radius_m
 #      plant.*                         defaults of drivers/sim/plant/PlantSettings.hpp
 #  - Each number has an allowed range (masses > 0, 0 < focal_ratio < 1, ...) and the file must
 #    be consistent: min_tension < max_tension ≤ what the winch holds, moving mass < total mass,

@@ -417,8 +417,8 @@ TEST(ConfigValidation, EveryPhysicalFieldOfTheDefaultFileIsRequired) {
     for (const FieldLine& f : fields) {
         // Documented as optional in the file's header; anchors_m's value is a block list.
         if (f.section == "planner" || f.section == "supervision" || f.section == "sky" ||
-            f.section == "jog" || f.section == "observing" || f.key == "gravity_m_s2" ||
-            f.key == "anchors_m" || f.key == "x_axis_azimuth_deg")
+            f.section == "jog" || f.section == "observing" || f.section == "compensation" ||
+            f.key == "gravity_m_s2" || f.key == "anchors_m" || f.key == "x_axis_azimuth_deg")
             continue;
         const std::string path = f.section.empty() ? f.key : f.section + "." + f.key;
         std::vector<std::string> lines = splitLines(text);
@@ -676,9 +676,9 @@ TEST(ConfigErrors, CrossFieldChecks) {
          "  theta_min_deg:", "(allowed: < planner.theta_max_deg)"},
         {"  moving_mass_kg:", "  moving_mass_kg: 40", "stewart.moving_mass_kg",
          "  moving_mass_kg:", "(allowed: < stewart.total_mass_kg)"},
-        // 23.8 N·m x 60 / 0.2 m = 7140 N is all the winch holds.
+        // 23.8 N·m x 60 / 0.20521 m (the rope's pitch radius) = 6958.7 N is all the winch holds.
         {"  max_tension_N:", "  max_tension_N: 7200", "cable.max_tension_N",
-         "  max_tension_N:", "= 7140 (allowed: ≤ 7140)"},
+         "  max_tension_N:", "= 6958.7"},
         // Highest feed point 30 - 16.02 cos 40 = 17.73 m.
         {"  height_m:", "  height_m: 17", "towers.height_m", "  height_m:", "(allowed: > 17.72"},
         // Focal rim radius 16.02 sin 40 = 10.30 m.
@@ -843,7 +843,8 @@ TEST(ConfigRoundTrip, EveryFieldSurvivesWithNonDefaultValues) {
     s.maxJointAngleDeg = 41.0;
     s.encoderCountsPerM = 8192.0 / 0.004;
     s.repeatabilityM = 1.4e-5;
-    c.winch = {0.41, 61.0, 4096.0, 1900.0, 24.0, 4900.0, 21.0};
+    c.winch = {0.41, 61.0, 4096.0, 1900.0, 24.0, 4900.0, 21.0, 0.4205};
+    c.compensation = {4.5, 0.45, DeviationFilterKind::RampFollowing, 0.0081};
     c.tracker = {331.0, 6e-6, 2.5};
     c.reflector.radiusM = 30.1;
     c.reflector.focalRatio = 0.467;

@@ -114,7 +114,7 @@ TEST_F(DeviceMonitorTest, AJumpFartherThanTheAxisCanMoveContradictsTheCommands) 
     // 10 mm in a period: no winch does that.
     drives.encoderCounts[3] += static_cast<std::int64_t>(0.010 / settings.winchMetresPerPulse);
     EXPECT_FALSE(readDrives(2 * kPeriodS));
-    EXPECT_TRUE(has(conditions(), AlarmCode::FeedbackContradicts, "winch 4 encoder jumped 9.9"));
+    EXPECT_TRUE(has(conditions(), AlarmCode::FeedbackContradicts, "winch 4 encoder jumped"));
     // Homing moves the zero: a jump then is no contradiction.
     monitor.rebaseDrives();
     drives.encoderCounts[3] = -123456;

@@ -35,9 +35,10 @@ TEST(DevicesOnThePlant, PulsesTurnTheTrueWinchAndPayOutTheTrueDrum) {
     SimCableDrives& drives = w.world.cableDrives();
     ASSERT_TRUE(drives.home().ok());
     const CableUnits units{w.config.winch};
-    // 20 mm of cable 0 at 10 mm/s: 2387 pulses at 1193.7 Hz, 2 s.
+    // 20 mm of cable 0 at 10 mm/s: 2327 pulses at 1163.4 Hz, 2 s (the rope's pitch diameter,
+    // 0.4 + 2 x 0.00521 m: 0.02 x 150000 / (pi x 0.41042) = 2326.7).
     const std::int64_t pulses = units.roundedPulses(0.02);
-    EXPECT_EQ(pulses, 2387);  // 0.02 x 375000 / pi = 2387.3
+    EXPECT_EQ(pulses, 2327);
     const double angleBefore = w.plant.winchMotorAngleRad(0);
     const double lengthBefore = w.plant.unstretchedLengthM(0);
     PulseCommand c;
@@ -59,10 +60,11 @@ TEST(DevicesOnThePlant, PulsesTurnTheTrueWinchAndPayOutTheTrueDrum) {
     // The unstretched length grows by the pay-out times (1 + the cable's bedding-in strain).
     const double strain = w.plant.parameters().beddingInStrain[0];
     EXPECT_NEAR(paidOut, drumRadiusM * turned / w.config.winch.gearRatio * (1.0 + strain), 1e-9);
-    // The rope winds on its centre, 0.2 + 0.00521 m: 2.6 % more than the controller's 20 mm,
-    // within 3 sigma of the winding bias (0.3 %) and spread (0.1 %) and the strain.
-    EXPECT_NEAR(paidOut, 0.02 * 0.20521 / 0.2, 0.02 * 3.0 * std::hypot(0.003, 0.001) + 0.02 * 5e-4);
-    EXPECT_GT(paidOut, 0.02 * 1.015);
+    // The rope winds on its centre, 0.2 + 0.00521 m, as the controller's pitch diameter says:
+    // the 20 mm to within 3 sigma of what it does not know, the winding bias (0.3 %) and
+    // spread (0.1 %), and the strain; the bare drum would pay out 2.5 % less.
+    EXPECT_NEAR(paidOut, 0.02, 0.02 * 3.0 * std::hypot(0.003, 0.001) + 0.02 * 5e-4);
+    EXPECT_NE(paidOut, 0.02);
     // The drive feels the cable: tension x r / 60, a few N·m, far from the alarm.
     EXPECT_GT(w.plant.winchMotorTorqueNm(0), 1.0);
     EXPECT_LT(w.plant.winchMotorTorqueNm(0), 23.8);

@@ -33,10 +33,11 @@ TEST(SimCableDrives, PulseCommandMovesTheWinchByItsLength) {
     w.activateAll();
     ASSERT_TRUE(w.drives().home().ok());
     const CableUnits units{w.config.winch};
-    // 0.1 m of cable at 0.1 m/s: 11 937 pulses at 11 936.6 Hz, about one second.
+    // 0.1 m of cable at 0.1 m/s: 11 634 pulses at 11 633.6 Hz, about one second (one turn pays
+    // out the rope's pitch diameter, 0.4 + 2 x 0.00521 m: 0.1 x 150000 / (pi x 0.41042)).
     const double lengthM = 0.1;
     const std::int64_t pulses = units.roundedPulses(lengthM);
-    EXPECT_EQ(pulses, 11937);  // 0.1 x 375000 / pi = 11 936.62
+    EXPECT_EQ(pulses, 11634);
     const double frequencyHz = units.frequencyHzFromSpeed(0.1);
     const double angleBefore = w.plant.winchMotorAngleRad(2);
     PulseCommand c;

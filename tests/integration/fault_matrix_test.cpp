@@ -145,8 +145,9 @@ std::vector<FaultCase> cases() {
          "motion controller in error: motion controller not answering", 0.01, kStopMm},
         {"legs_off_2s", spec(kLegs, M::Off, 2.0), Outcome::Stop, A::DeviceInError,
          "motion controller in error: motion controller not answering", 0.01, kStopMm},
+        // All six stand: whichever setpoint moves farthest first is named.
         {"legs_stuck_all", spec(kLegs, M::Stuck), Outcome::Stop, A::FeedbackContradicts,
-         "leg 1 encoder frozen", 1.5, kStopMm},
+         "encoder frozen", 1.5, kStopMm},
         {"legs_stuck_leg1_2s", spec(kLegs, M::Stuck, 2.0, 0), Outcome::Stop, A::FeedbackContradicts,
          "leg 1 encoder frozen", 1.5, kStopMm},
         {"legs_stuck_leg2_2s", spec(kLegs, M::Stuck, 2.0, 1), Outcome::Stop, A::FeedbackContradicts,
@@ -228,9 +229,15 @@ TEST_P(FaultMatrix, EndsAsStatedWithinItsBounds) {
     const double period = 1.0 / fieldModel().tracker.rateHz;
     double detectedS = -1.0;
     double worstFeedMm = 0.0;
+    // What the fault costs the feed: its true error's change from the moment the fault begins
+    // (the plant's own Stewart geometry leaves a standing offset of about 0.5 mm, which no
+    // fault causes and no detection removes).
+    const Vec3 feedErrorAtFaultM = session.trueFeedErrorM();
     for (double t = 0.0; t < (detectedS < 0.0 ? 10.0 : detectedS - faultS + 3.0); t += period) {
         session.advance(period);
-        worstFeedMm = std::max(worstFeedMm, 1e3 * session.trueFeedErrorM().cwiseAbs().maxCoeff());
+        worstFeedMm =
+            std::max(worstFeedMm,
+                     1e3 * (session.trueFeedErrorM() - feedErrorAtFaultM).cwiseAbs().maxCoeff());
         ASSERT_TRUE(controller.snapshot().legTargetsM.allFinite());
         if (detectedS < 0.0 && controller.supervisor().alarms().latestSequence() > before)
             detectedS = session.timeS();
