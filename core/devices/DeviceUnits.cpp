@@ -5,7 +5,8 @@
 namespace m3::devices {
 
 CableUnits::CableUnits(const WinchConfig& winch)
-    : pulsesPerMetre_(winch.encoderPulsesPerRev * winch.gearRatio / (kPi * winch.payOutDiameterM())),
+    : pulsesPerMetre_(winch.encoderPulsesPerRev * winch.gearRatio /
+                      (kPi * winch.payOutDiameterM())),
       motorRadPerPulse_(2.0 * kPi / winch.encoderPulsesPerRev) {}
 
 std::int64_t CableUnits::roundedPulses(double lengthM) const {
