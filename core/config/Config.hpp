@@ -62,6 +62,21 @@ struct StewartConfig {
     double maxJointAngleDeg = 40.0;  ///< universal/spherical joint cone half-angle from home
     double encoderCountsPerM = 8192.0 / 0.005;
     double repeatabilityM = 0.013e-3;
+    /// The platform's kinematic calibration (stewart.calibration; `m3ctl calibrate-platform`):
+    /// each joint as measured minus the layout's, base joints in the base frame, platform
+    /// joints in the platform frame. The base joints are as the tracker's cabin target sees
+    /// them, so they also carry the base's and the target's registration on the cabin, and each
+    /// leg's homing error lies along its leg. Zero (calibrationGiven false): the layout as drawn.
+    bool calibrationGiven = false;
+    std::array<Vec3, kLegCount> baseJointCorrectionM = zeroVectors();
+    std::array<Vec3, kLegCount> platformJointCorrectionM = zeroVectors();
+
+    // Eigen's default constructor leaves a vector uninitialised; these must start at zero.
+    static std::array<Vec3, kLegCount> zeroVectors() {
+        std::array<Vec3, kLegCount> zeros;
+        zeros.fill(Vec3::Zero());
+        return zeros;
+    }
 };
 
 struct WinchConfig {

@@ -219,6 +219,25 @@ std::vector<SectionSpec> buildSchema() {
              {"encoder_counts_per_m", M3_NUMBER(stewart.encoderCountsPerM), positiveUpTo(1e12)},
              {"repeatability_m", M3_NUMBER(stewart.repeatabilityM), positiveUpTo(0.1)},
          }},
+        // The platform's kinematic calibration (m3ctl calibrate-platform): absent, the layout
+        // as drawn; given, both lists. A correction beyond 5 mm is no calibration but a
+        // different machine (the joints' build tolerance is about 0.1 mm).
+        {"stewart.calibration",
+         {
+             {"base_joint_corrections_m",
+              Access<Triples>{
+                  [](const Config& c) { return c.stewart.baseJointCorrectionM; },
+                  [](Config& c, const Triples& v) { c.stewart.baseJointCorrectionM = v; }},
+              closed(-0.005, 0.005)},
+             {"platform_joint_corrections_m",
+              Access<Triples>{
+                  [](const Config& c) { return c.stewart.platformJointCorrectionM; },
+                  [](Config& c, const Triples& v) { c.stewart.platformJointCorrectionM = v; }},
+              closed(-0.005, 0.005)},
+         },
+         false,
+         [](Config& c) { c.stewart.calibrationGiven = true; },
+         [](const Config& c) { return c.stewart.calibrationGiven; }},
         {"winch",
          {
              {"drum_diameter_m", M3_NUMBER(winch.drumDiameterM), positiveUpTo(20.0)},

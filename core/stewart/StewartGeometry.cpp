@@ -51,6 +51,8 @@ StewartGeometry StewartGeometry::fromConfig(const StewartConfig& config) {
         geometry.baseJointsM[i] = onCircle(baseRadius, azimuths.baseRad[i], config.baseJointZM);
         geometry.platformJointsM[i] =
             onCircle(platformRadius, azimuths.platformRad[i], config.platformJointZM);
+        geometry.baseJointsM[i] += config.baseJointCorrectionM[i];
+        geometry.platformJointsM[i] += config.platformJointCorrectionM[i];
     }
     geometry.legMinM = config.legMinM;
     geometry.legMaxM = config.legMaxM;

@@ -31,7 +31,7 @@ struct StewartGeometry {
     double legMaxAccelMPerS2 = 0.0;
 
     /// Builds the layout from a configuration whose derived fields are filled in
-    /// (see deriveStewartGeometry).
+    /// (see deriveStewartGeometry), with its calibration's joint corrections added.
     static StewartGeometry fromConfig(const StewartConfig& config);
 };
 

@@ -44,6 +44,9 @@ class PlantPort {
     /// True pose of the tracker's 6-DOF target, global (the controller believes it is the
     /// cabin frame). Default: exactly the cabin frame.
     virtual Transform targetPose() const { return cabinPose(); }
+    /// True pose of the commissioning 6-DOF target on the feed platform, global (a kinematic
+    /// calibration takes it for the feed's frame). Default: the cabin's target.
+    virtual Transform feedTargetPose() const { return targetPose(); }
     /// Whether anything of the machine (a cable) passes within clearanceM of the straight
     /// segment fromM-toM (a tracker's beam). Default: nothing does.
     virtual bool beamBlocked(const Vec3& fromM, const Vec3& toM, double clearanceM) const {

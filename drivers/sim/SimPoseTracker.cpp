@@ -27,9 +27,10 @@ constexpr double kGarbagePositionM = 1e6;
 
 SimPoseTracker::SimPoseTracker(PlantPort& plant, const Config& config,
                                const SimTrackerSettings& settings, const FaultBook& faults,
-                               std::uint64_t seed)
+                               std::uint64_t seed, TrackedTarget target)
     : plant_(plant),
       faults_(faults),
+      target_(target),
       settings_(settings),
       periodS_(1.0 / config.tracker.rateHz),
       orientationNoiseRad_(settings.orientationNoiseArcsec * kArcsecToRad),
@@ -39,6 +40,10 @@ SimPoseTracker::SimPoseTracker(PlantPort& plant, const Config& config,
     const double rate = 1.0 + settings.clockRateSigmaPpm * 1e-6 * normal_(random_);
     periodS_ /= rate;
     for (int axis = 0; axis < 6; ++axis) systematic_[axis] = normal_(random_);
+}
+
+Transform SimPoseTracker::trueTarget() const {
+    return target_ == TrackedTarget::FeedTarget ? plant_.feedTargetPose() : plant_.targetPose();
 }
 
 Vec3 SimPoseTracker::systematicErrorM() const {
@@ -88,7 +93,7 @@ Result SimPoseTracker::activate() {
     // Its own phase: the first cycle somewhere within a period.
     nextMeasureS_ = nowS() + uniform_(random_) * periodS_;
     previousTimeS_ = lastMeasureS_ = nowS();
-    previousTarget_ = currentTarget_ = plant_.targetPose();
+    previousTarget_ = currentTarget_ = trueTarget();
     lastDeliverAtS_ = nowS();
     lifecycle_.complete(Transition::Activate);
     return Result::success();
@@ -255,7 +260,7 @@ void SimPoseTracker::update() {
     if (lifecycle_.is(LifecycleState::Unconfigured)) return;
     if (!answering() || !lifecycle_.is(LifecycleState::Active)) return;
     const double now = nowS();
-    currentTarget_ = plant_.targetPose();
+    currentTarget_ = trueTarget();
     if (now + kTimeEpsilonS >= nextMeasureS_) {
         // Cycles further back than one plant step (a long advance between updates) have no
         // state to interpolate from: they count as lost.

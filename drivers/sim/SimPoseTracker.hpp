@@ -16,6 +16,10 @@
 // line from the station to the target (PlantPort::beamBlocked); the tracker then reports
 // BeamBroken, then Searching for reacquire_s, then Locked again. Sequence numbers count every
 // measurement cycle, so a lost sample shows as a gap. Faults from the FaultBook act on top.
+// The same instrument measures the commissioning target on the feed platform
+// (PlantPort::feedTargetPose) for the platform's kinematic calibration: a second tracker of
+// this class on TrackedTarget::FeedTarget, with its own noise and systematic error (taken as
+// independent of the cabin target's: conservative, as the two share station and direction).
 #include <array>
 #include <cstdint>
 #include <random>
@@ -28,6 +32,11 @@
 #include "drivers/sim/SimSettings.hpp"
 
 namespace m3::sim {
+
+enum class TrackedTarget : std::uint8_t {
+    CabinTarget,  ///< PlantPort::targetPose, what the controller tracks
+    FeedTarget,   ///< PlantPort::feedTargetPose, the commissioning target
+};
 
 class SimPoseTracker final : public devices::PoseTracker {
   public:
@@ -44,7 +53,8 @@ class SimPoseTracker final : public devices::PoseTracker {
     };
 
     SimPoseTracker(PlantPort& plant, const Config& config, const SimTrackerSettings& settings,
-                   const FaultBook& faults, std::uint64_t seed);
+                   const FaultBook& faults, std::uint64_t seed,
+                   TrackedTarget target = TrackedTarget::CabinTarget);
 
     devices::Result configure() override;
     devices::Result activate() override;
@@ -71,6 +81,7 @@ class SimPoseTracker final : public devices::PoseTracker {
     };
 
     double nowS() const { return plant_.timeS(); }
+    Transform trueTarget() const;
     bool answering();
     void measure(double now, const Transform& truth, const EffectiveFaults& faults);
     Transform interpolatedTarget(double timeS) const;
@@ -79,6 +90,7 @@ class SimPoseTracker final : public devices::PoseTracker {
 
     PlantPort& plant_;
     const FaultBook& faults_;
+    TrackedTarget target_;
     SimTrackerSettings settings_;
     double periodS_;  ///< in true time
     double orientationNoiseRad_;

@@ -7,7 +7,7 @@
 namespace m3::sim {
 
 namespace {
-/// Independent streams per device from one seed (splitmix64's increment, so that the three
+/// Independent streams per device from one seed (splitmix64's increment, so that the
 /// generators never start alike).
 std::uint64_t deviceSeed(std::uint64_t seed, std::uint64_t device) {
     std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (device + 1);
@@ -24,7 +24,9 @@ SimWorld::SimWorld(PlantPort& plant, PlantStep stepPlant, const Config& config,
       stepS_(settings.plant.timing.stepS),
       drives_(plant, config, faults_, deviceSeed(settings.seed, 0)),
       legs_(plant, config, faults_, deviceSeed(settings.seed, 1)),
-      tracker_(plant, config, settings.tracker, faults_, deviceSeed(settings.seed, 2)) {
+      tracker_(plant, config, settings.tracker, faults_, deviceSeed(settings.seed, 2)),
+      feedTracker_(plant, config, settings.tracker, faults_, deviceSeed(settings.seed, 3),
+                   TrackedTarget::FeedTarget) {
     for (const FaultSpec& spec : settings.faults) {
         FaultId id = 0;
         const devices::Result r = faults_.add(spec, plant_.timeS(), id);
@@ -38,6 +40,7 @@ void SimWorld::step() {
     drives_.update();
     legs_.update();
     tracker_.update();
+    feedTracker_.update();
 }
 
 std::int64_t SimWorld::advance(double durationS) {

@@ -41,6 +41,9 @@ class SimWorld final : public SimulationControl {
     SimCableDrives& cableDrives() { return drives_; }
     SimStewartController& stewartController() { return legs_; }
     SimPoseTracker& poseTracker() { return tracker_; }
+    /// The same instrument on the commissioning target on the feed platform (kinematic
+    /// calibration); idle, and free of cost, until configured and activated.
+    SimPoseTracker& feedTargetTracker() { return feedTracker_; }
     PlantPort& plant() { return plant_; }
 
     double stepS() const { return stepS_; }
@@ -69,6 +72,7 @@ class SimWorld final : public SimulationControl {
     SimCableDrives drives_;
     SimStewartController legs_;
     SimPoseTracker tracker_;
+    SimPoseTracker feedTracker_;
 };
 
 }  // namespace m3::sim

@@ -282,6 +282,13 @@ plant:
     rope_modulus_bias_sigma_fraction: 0.1       # DESIGN §3.10: +-20 % across constructions, 2 sigma
     bedding_in_strain_mean: 2.0e-4              # estimate: pre-stretched strand, as the 50 m model
     bedding_in_strain_sigma: 1.0e-4
+    # The commissioning 6-DOF target's seat on the feed platform, used only by the kinematic
+    # calibration (m3ctl calibrate-platform), which takes the target's frame for the feed's.
+    # estimate: a kinematic nest machined with the feed's mounting flange, half the joint seats'
+    # 0.1 mm; 0.005 deg is 0.012 mm over the 0.28 m plate. What it leaves is the calibrated
+    # platform's floor: about 0.3' per axis in orientation.
+    feed_target_registration_sigma_m: 5.0e-5
+    feed_target_registration_sigma_deg: 0.005
   wind:
     mean_speed_m_per_s: 4.0              # DESIGN §3.10: 4-8 m/s at the site
     towards_azimuth_deg: 0.0

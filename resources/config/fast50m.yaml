@@ -353,6 +353,13 @@ plant:
     # calibrated taken as 0.02 % +- 0.01 % per cable (7 mm on a 35 m cable).
     bedding_in_strain_mean: 2.0e-4
     bedding_in_strain_sigma: 1.0e-4
+    # The commissioning 6-DOF target's seat on the feed platform, used only by the kinematic
+    # calibration (m3ctl calibrate-platform), which takes the target's frame for the feed's.
+    # estimate: a kinematic nest machined with the feed's mounting flange, half the joint seats'
+    # 0.1 mm; 0.005 deg is 0.012 mm over the 0.28 m plate. What it leaves is the calibrated
+    # platform's floor: about 0.3' per axis in orientation.
+    feed_target_registration_sigma_m: 5.0e-5
+    feed_target_registration_sigma_deg: 0.005
   wind:
     mean_speed_m_per_s: 1.2              # paper: "about 1.2 m/s" during the 50 m experiment
     towards_azimuth_deg: 0.0

@@ -120,6 +120,10 @@ Transform Plant::targetPose() const {
     return cabinPose() * parameters_.targetInCabin;
 }
 
+Transform Plant::feedTargetPose() const {
+    return feedGlobal() * parameters_.feedTargetInPlatform;
+}
+
 double Plant::legEncoderLengthM(int i) const {
     return valid(i) ? legs_[i].encoderLengthM() : kNaN;
 }

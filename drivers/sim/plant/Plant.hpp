@@ -147,6 +147,9 @@ class Plant final : public PlantPort {
     Transform cabinPose() const override;
     /// The cabin with the plant's own target registration (PlantParameters::targetInCabin).
     Transform targetPose() const override;
+    /// The feed platform's true pose with the commissioning target's own registration
+    /// (PlantParameters::feedTargetInPlatform).
+    Transform feedTargetPose() const override;
     /// Whether a cable (its sagging parabola) passes within clearanceM of the segment.
     bool beamBlocked(const Vec3& fromM, const Vec3& toM, double clearanceM) const override;
 

@@ -15,6 +15,10 @@ PlantParameters PlantParameters::draw(const Config& nominal, const PlantSettings
 
     PlantParameters p;
     p.nominal = nominal;
+    // The machine as built: the controller's calibration of it changes nothing of it.
+    p.nominal.stewart.calibrationGiven = false;
+    p.nominal.stewart.baseJointCorrectionM = StewartConfig::zeroVectors();
+    p.nominal.stewart.platformJointCorrectionM = StewartConfig::zeroVectors();
     p.settings = settings;
     p.seed = seed;
     p.towerTopsM = nominal.towers.topsM;
@@ -73,6 +77,8 @@ PlantParameters PlantParameters::draw(const Config& nominal, const PlantSettings
         p.beddingInStrain[k] =
             std::max(0.0, e.beddingInStrainMean + e.beddingInStrainSigma * normal.next());
     }
+    registration(e.feedTargetRegistrationSigmaM, e.feedTargetRegistrationSigmaDeg,
+                 p.feedTargetInPlatform);
     return p;
 }
 

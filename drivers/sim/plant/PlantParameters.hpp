@@ -41,6 +41,9 @@ struct PlantParameters {
     Transform baseInCabin = Transform::Identity();
     /// True pose of the tracker target's frame in the cabin frame (nominal: identity).
     Transform targetInCabin = Transform::Identity();
+    /// True pose of the commissioning target's frame on the feed platform, in the platform
+    /// frame (nominal: identity, the target's frame is the feed's).
+    Transform feedTargetInPlatform = Transform::Identity();
     /// Permanent strain of each cable: L0_true = (believed + zero offset + pay-out) (1 + it).
     std::array<double, kCableCount> beddingInStrain{};
 
@@ -55,7 +58,8 @@ struct PlantParameters {
     /// joint's x, y, z, per leg the platform joint's x, y, z, the base registration's
     /// translation x, y, z and rotation x, y, z (a rotation vector), the target registration's
     /// likewise, the shared winding radius bias factor, the shared rope modulus bias factor,
-    /// and per cable the bedding-in strain. The drum radius is the winding radius, bare drum
+    /// and per cable the bedding-in strain, then the feed target's registration (translation,
+    /// rotation). The drum radius is the winding radius, bare drum
     /// plus errors.windingRadiusOffsetM, times the winch's own and the shared factor.
     /// Relative factors are clamped to [0.5, 1.5] (never reached with sane sigmas).
     /// seed 0 means "no errors": the machine is exactly nominal (for tests), bare drum included.

@@ -42,6 +42,10 @@ struct PlantErrorSettings {
     /// calibrated: normal, mean and sigma, clamped at zero.
     double beddingInStrainMean = 0.0002;
     double beddingInStrainSigma = 0.0001;
+    /// The commissioning target's seat on the feed platform (kinematic calibration only):
+    /// translation per axis, rotation per axis. Drawn after everything above.
+    double feedTargetRegistrationSigmaM = 0.05e-3;
+    double feedTargetRegistrationSigmaDeg = 0.005;
 };
 
 /// Mean wind plus turbulence (Kaimal-like, first-order filtered white noise per component).
