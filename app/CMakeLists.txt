@@ -8,7 +8,7 @@ target_link_libraries(m3_plots PUBLIC Qt6::Gui PRIVATE m3_warnings)
 # The whole stack on the simulated world (the only place besides the executables that wires
 # concrete drivers to the core).
 add_library(m3_session STATIC session/SimSession.cpp session/ObservationSession.cpp
-                              session/ErrorWindow.cpp)
+                              session/ErrorWindow.cpp session/PlatformCommissioning.cpp)
 target_include_directories(m3_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(m3_session PUBLIC core drivers PRIVATE m3_warnings)
 

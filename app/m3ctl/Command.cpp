@@ -254,4 +254,11 @@ void printJson(const Json& json) {
     std::cout << json.dump(2) << '\n';
 }
 
+int wholeNumber(double value, const char* name) {
+    if (value != std::floor(value))
+        throw UsageError(std::string(name) + ": " + formatNumber(value) +
+                         " is not a whole number (allowed: a whole number >= 1)");
+    return static_cast<int>(value);
+}
+
 }  // namespace m3::cli

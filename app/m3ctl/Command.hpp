@@ -96,6 +96,8 @@ std::vector<std::string> poseNames();
 /// it with ->transform(seedNumber()), which lets it rewrite "010" to "10" (CLI11 itself would
 /// read octal).
 CLI::Validator seedNumber();
+/// A count given as a number whose range finiteIn has checked: refused unless whole.
+int wholeNumber(double value, const char* name);
 
 /// Parses "a,b,c" into exactly `count` finite numbers (each in `ranges[k]` when given); throws
 /// UsageError naming `argName`. The numberList validator runs the same code at parse time.

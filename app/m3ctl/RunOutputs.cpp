@@ -295,3 +295,47 @@ void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,
 }
 
 }  // namespace m3::cli
+
+namespace m3::cli {
+
+Json platformCalibrationJson(const PlatformCalibrationReport& report) {
+    const CalibrationResult& f = report.fit;
+    const bool fitted = f.status == CalibrationResult::Status::Ok;
+    const auto um = [fitted](double m) { return fitted ? Json(1e6 * m) : Json(nullptr); };
+    const auto corrections = [fitted](const std::array<Vec3, kLegCount>& c) {
+        if (!fitted) return Json(nullptr);
+        Json legs = Json::array();
+        for (const Vec3& v : c) legs.push_back({1e3 * v.x(), 1e3 * v.y(), 1e3 * v.z()});
+        return legs;
+    };
+    Json legRms = Json::array();
+    Json legSigma = Json::array();
+    for (int i = 0; i < kLegCount; ++i) {
+        legRms.push_back(um(f.legResidualRmsAfterM[i]));
+        legSigma.push_back(um(f.worstCorrectionSigmaM[i]));
+    }
+    return {
+        {"ok", report.ok},
+        {"reason", report.ok ? Json(nullptr) : Json(report.reason)},
+        {"poses", static_cast<int>(report.poses.size())},
+        {"jogs_refused", report.jogsRefused},
+        {"duration_s", report.durationS},
+        {"window", "Homed, the platform at rest at each pose (settle, then average)"},
+        {"residual_um",
+         {{"layout_rms", um(f.residualRmsBeforeM)},
+          {"calibrated_rms", um(f.residualRmsAfterM)},
+          {"calibrated_max", um(f.residualMaxAfterM)},
+          {"calibrated_rms_per_leg", legRms},
+          {"held_out_rms", fitted && f.validationPoses > 0 ? Json(1e6 * f.validationRmsM)
+                                                            : Json(nullptr)},
+          {"held_out_poses", f.validationPoses}}},
+        {"correction_sigma_worst_um_per_leg", legSigma},
+        {"base_joint_corrections_mm", corrections(f.baseJointCorrectionM)},
+        {"platform_joint_corrections_mm", corrections(f.platformJointCorrectionM)},
+        {"start_pose_change",
+         {{"position_mm", report.ok ? Json(report.startShiftMm) : Json(nullptr)},
+          {"orientation_arcmin", report.ok ? Json(report.startTiltArcmin) : Json(nullptr)}}},
+    };
+}
+
+}  // namespace m3::cli

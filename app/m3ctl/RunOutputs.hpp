@@ -48,6 +48,9 @@ Json axesJson(const std::array<app::AxisStats, 3>& a, bool withMean = false);
 /// The run's summary: every figure names its window ("figure_windows" into "windows") and is
 /// null when its window holds no sample.
 Json summaryJson(const app::RunSummary& r);
+/// The platform's kinematic calibration: what was measured, the fit's figures (µm) and the
+/// corrections (mm); the figures are null when the calibration failed before its fit.
+Json platformCalibrationJson(const PlatformCalibrationReport& report);
 /// Figs. 6-7 of `r` (cables_theta.png, errors.png); Fig. 8 (preadjustment.png) when both
 /// preadjustment variants were run.
 void writePlots(const std::filesystem::path& dir, const app::RunSummary& r,

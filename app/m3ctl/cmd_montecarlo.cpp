@@ -41,6 +41,7 @@ struct MonteCarloArgs {
     double windMPerS = 0.0;
     bool noPreadjust = false;
     bool outerLoop = false;
+    bool calibratePlatform = false;
     double holdS = 120.0;
     double rampS = ViaPointConfig{}.rampS;
     std::string plannerDelay;
@@ -57,13 +58,6 @@ struct RunSlot {
     bool haveSummary = false;
     Json summary;
 };
-
-int wholeNumber(double value, const char* name) {
-    if (value != std::floor(value))
-        throw UsageError(std::string(name) + ": " + formatNumber(value) +
-                         " is not a whole number (allowed: a whole number >= 1)");
-    return static_cast<int>(value);
-}
 
 std::string lastLine(const fs::path& file) {
     std::ifstream in(file);
@@ -202,6 +196,8 @@ void addMonteCarloCommand(CLI::App& app, Context& context) {
                             ->check(finiteIn(closedRange(0.0, 30.0)));
     cmd->add_flag("--no-preadjust", args->noPreadjust, "start tracking without the preadjustment");
     cmd->add_flag("--outer-loop", args->outerLoop, "beyond the paper: see simulate");
+    cmd->add_flag("--calibrate-platform", args->calibratePlatform,
+                  "calibrate each seed's platform before its run: see simulate");
     CLI::Option* hold =
         cmd->add_option("--hold-duration", args->holdS, "hold scenario: how long (s)")
             ->check(finiteIn(closedRange(1.0, 86400.0)));
@@ -227,6 +223,7 @@ void addMonteCarloCommand(CLI::App& app, Context& context) {
             common.insert(common.end(), {"--wind", formatNumber(args->windMPerS)});
         if (args->noPreadjust) common.push_back("--no-preadjust");
         if (args->outerLoop) common.push_back("--outer-loop");
+        if (args->calibratePlatform) common.push_back("--calibrate-platform");
         if (hold->count() > 0)
             common.insert(common.end(), {"--hold-duration", formatNumber(args->holdS)});
         if (ramp->count() > 0) common.insert(common.end(), {"--ramp", formatNumber(args->rampS)});

@@ -7,9 +7,11 @@
 // there and moves it into place at the end (records::RecordDirectory); SIGINT and SIGTERM
 // stop the machine, close the record and write the summary before the tool exits 128 + N.
 #include <filesystem>
+#include <optional>
 
 #include "app/m3ctl/Command.hpp"
 #include "app/m3ctl/RunOutputs.hpp"
+#include "app/session/PlatformCommissioning.hpp"
 #include "app/session/SimSession.hpp"
 #include "core/config/NumberText.hpp"
 #include "core/records/OutputFiles.hpp"
@@ -31,6 +33,7 @@ struct SimulateArgs {
     std::string outDir;
     bool overwrite = false;
     double recordRateHz = 0.0;
+    bool calibratePlatform = false;
 };
 
 const std::vector<NumberRange> kDelayRanges(2, closedRange(0.0, 60.0));
@@ -65,6 +68,9 @@ void addSimulateCommand(CLI::App& app, Context& context) {
             ->check(finiteIn(closedRange(0.01, 100000.0)));
     cmd->add_flag("--outer-loop", args->outerLoop,
                   "beyond the paper: correct the cable lengths from the tracker (off: open loop)");
+    cmd->add_flag("--calibrate-platform", args->calibratePlatform,
+                  "commission first: calibrate the platform's joints on this seed's machine (m3ctl "
+                  "calibrate-platform) and run with the corrections");
     cmd->add_flag("--real-time", args->realTime,
                   "pace the world to the wall clock from the start; measure the loop's timing");
     cmd->add_option("--ramp", args->rampS,
@@ -79,7 +85,7 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         // From here on SIGINT and SIGTERM only ask the run to stop (the run looks at the flag
         // from its start), so that its record is closed and its outputs written.
         const StopOnSignals stopOnSignals;
-        const Config& config = context.config();
+        Config config = context.config();
         const sim::SimSettings settings = sim::loadSimSettings(config.sourcePath);
         app::ScenarioOptions options;
         app::parseScenario(args->scenario, options.scenario);
@@ -109,6 +115,18 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         options.recordPath = out->staged("run.sqlite").string();
         options.stopSignal = &stopSignal();
 
+        std::optional<PlatformCalibrationReport> calibration;
+        if (args->calibratePlatform) {
+            const app::PlatformCommissioning commissioning =
+                app::commissionPlatform(config, settings, options, PlatformCalibrationOptions{});
+            calibration = commissioning.report;
+            if (!commissioning.report.ok) {
+                printJson({{"platform_calibration", platformCalibrationJson(*calibration)}});
+                throw RefusedError("platform calibration failed: " + commissioning.report.reason);
+            }
+            config = commissioning.calibrated;
+        }
+
         app::RunSummary summary;
         {
             app::SimSession session(config, settings, options);
@@ -130,6 +148,8 @@ void addSimulateCommand(CLI::App& app, Context& context) {
         json["record_every_cycle"] = !(options.recordRateHz > 0.0);
         json["record_bytes"] = std::filesystem::file_size(out->staged("run.sqlite"));
         if (other) json["other_preadjust_variant"] = summaryJson(*other);
+        json["platform_calibration"] =
+            calibration ? platformCalibrationJson(*calibration) : Json(nullptr);
         requireFiniteResult(json);  // before anything is written
         const app::RunSummary* with = options.preadjust ? &summary : other.get();
         const app::RunSummary* without = options.preadjust ? other.get() : &summary;

@@ -209,6 +209,13 @@ bool SimSession::bringUp(std::string& reason) {
     return true;
 }
 
+PlatformCalibrationReport SimSession::calibratePlatform(
+    const PlatformCalibrationOptions& options) {
+    PlatformCalibrationRun run(*controller_, world_->poseTracker(), world_->feedTargetTracker(),
+                               config_, [this] { cycleOnce(); }, controlPeriodS_);
+    return run.run(options);
+}
+
 std::shared_ptr<const FeedPath> SimSession::scenarioPath() const {
     switch (options_.scenario) {
         case Scenario::PaperArc:

@@ -14,6 +14,7 @@
 #include "core/records/RunRecorder.hpp"
 #include "core/runtime/Clock.hpp"
 #include "core/runtime/Controller.hpp"
+#include "core/runtime/PlatformCalibrationRun.hpp"
 #include "drivers/sim/SimSettings.hpp"
 #include "drivers/sim/SimWorld.hpp"
 #include "drivers/sim/plant/Plant.hpp"
@@ -138,6 +139,9 @@ class SimSession {
     // Finer control for tests and the console.
     /// Reset, enable, home, wait for homing; false with the reason on failure.
     bool bringUp(std::string& reason);
+    /// The platform's kinematic calibration (core/runtime/PlatformCalibrationRun) on this
+    /// world, with the commissioning target on the feed platform; after bringUp, in Homed.
+    PlatformCalibrationReport calibratePlatform(const PlatformCalibrationOptions& options);
     /// Builds the scenario's path from where the machine stands and loads it; waits until the
     /// controller is Ready and the platform at home.
     bool loadScenarioPath(std::string& reason);

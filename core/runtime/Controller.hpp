@@ -148,6 +148,9 @@ class Controller {
     /// The cabin pose the estimator gives for now (false before the first tracker sample).
     bool measuredCabin(Transform& out) const;
     const Supervisor& supervisor() const { return supervisor_; }
+    /// The positioning move to the home pose (after homing, in Homed and Ready) still runs:
+    /// jogs are refused until it ends.
+    bool movingToHome() const { return positioning_.active(); }
     const ViaPointPlan* plan() const { return plan_.get(); }
     const StewartGeometry& stewart() const { return stewart_; }
     /// Pose of the platform at home in the local frame (the paper's L X0 read as DESIGN 3.4).
