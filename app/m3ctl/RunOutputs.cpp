@@ -312,7 +312,7 @@ Json platformCalibrationJson(const PlatformCalibrationReport& report) {
     Json legSigma = Json::array();
     for (int i = 0; i < kLegCount; ++i) {
         legRms.push_back(um(f.legResidualRmsAfterM[i]));
-        legSigma.push_back(um(f.worstCorrectionSigmaM[i]));
+        legSigma.push_back(um(f.predictedLengthSigmaM[i]));
     }
     return {
         {"ok", report.ok},
@@ -329,7 +329,7 @@ Json platformCalibrationJson(const PlatformCalibrationReport& report) {
           {"held_out_rms", fitted && f.validationPoses > 0 ? Json(1e6 * f.validationRmsM)
                                                             : Json(nullptr)},
           {"held_out_poses", f.validationPoses}}},
-        {"correction_sigma_worst_um_per_leg", legSigma},
+        {"predicted_length_sigma_um_per_leg", legSigma},
         {"base_joint_corrections_mm", corrections(f.baseJointCorrectionM)},
         {"platform_joint_corrections_mm", corrections(f.platformJointCorrectionM)},
         {"start_pose_change",

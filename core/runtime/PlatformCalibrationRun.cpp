@@ -1,6 +1,7 @@
 #include "core/runtime/PlatformCalibrationRun.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -206,6 +207,22 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
     if (report.fit.status != CalibrationResult::Status::Ok) {
         report.reason = std::string("fit: ") + report.fit.reason;
         return report;
+    }
+    // The configuration takes corrections up to 5 mm (stewart.calibration): more is a target
+    // mounted elsewhere than the feed, or a different machine, not a calibration.
+    constexpr double kLargestCorrectionM = 0.005;
+    for (int i = 0; i < kLegCount; ++i) {
+        const double largest = std::max(report.fit.baseJointCorrectionM[i].cwiseAbs().maxCoeff(),
+                                        report.fit.platformJointCorrectionM[i].cwiseAbs().maxCoeff());
+        if (largest > kLargestCorrectionM) {
+            char text[160];
+            std::snprintf(text, sizeof text,
+                          "leg %d's joints would move by %.1f mm, more than the 5 mm a "
+                          "calibration may correct: is the feed target on the feed?",
+                          i + 1, 1e3 * largest);
+            report.reason = text;
+            return report;
+        }
     }
     const StewartGeometry corrected = correctedGeometry(
         layout, report.fit.baseJointCorrectionM, report.fit.platformJointCorrectionM);

@@ -1,7 +1,6 @@
 #include "core/stewart/StewartCalibration.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -111,7 +110,7 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
     result.baseJointCorrectionM.fill(Vec3::Zero());
     result.platformJointCorrectionM.fill(Vec3::Zero());
     result.legResidualRmsAfterM.fill(0.0);
-    result.worstCorrectionSigmaM.fill(0.0);
+    result.predictedLengthSigmaM.fill(0.0);
     result.validationRmsM = std::numeric_limits<double>::quiet_NaN();
     if (!(settings.lengthSigmaM > 0.0) || !(settings.priorSigmaM > 0.0) ||
         settings.maxIterations < 1 || settings.holdOutEvery < 0) {
@@ -147,10 +146,11 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
         result.iterations = std::max(result.iterations, fit.iterations);
         result.baseJointCorrectionM[leg] = fit.correction.head<3>();
         result.platformJointCorrectionM[leg] = fit.correction.tail<3>();
-        const Eigen::SelfAdjointEigenSolver<Mat6> spread(fit.covariance);
-        result.worstCorrectionSigmaM[leg] = std::sqrt(std::max(0.0, spread.eigenvalues()(5)));
-        double legSum = 0.0;
+        double legSum = 0.0, varianceSum = 0.0;
         for (const CalibrationPose& p : poses) {
+            Row6 g;
+            (void)legLength(layout, leg, p.platformInBase, fit.correction, &g);
+            varianceSum += (g * fit.covariance * g.transpose())(0, 0);
             const double before =
                 legLength(layout, leg, p.platformInBase, Vec6::Zero(), nullptr) - p.legLengthsM[leg];
             const double after =
@@ -162,6 +162,8 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
         }
         sumAfter += legSum;
         result.legResidualRmsAfterM[leg] = std::sqrt(legSum / static_cast<double>(poses.size()));
+        result.predictedLengthSigmaM[leg] =
+            std::sqrt(std::max(0.0, varianceSum) / static_cast<double>(poses.size()));
 
         if (every > 0) {
             const LegFit partial = fitLeg(layout, leg, poses, settings, fitted);

@@ -60,9 +60,10 @@ struct CalibrationResult {
     /// RMS on the held-out poses of the fit without them (NaN when none are held out).
     double validationRmsM = 0.0;
     int validationPoses = 0;
-    /// One sigma of each leg's correction along its worst-determined direction (from the fit's
-    /// covariance), m.
-    std::array<double, kLegCount> worstCorrectionSigmaM{};
+    /// How well the fit knows each leg's length over the poses: the RMS over them of the one
+    /// sigma the corrections' covariance gives the predicted length, m. (A correction itself is
+    /// not known along the leg: see above; its length is.)
+    std::array<double, kLegCount> predictedLengthSigmaM{};
     int iterations = 0;  ///< the most Gauss-Newton steps any leg took
 };
 const char* toString(CalibrationResult::Status status);

@@ -161,6 +161,12 @@ TEST(StewartCalibration, ImprovesTheFeedOfABuiltMachineWithAMeasuringInstrument)
     EXPECT_LT(r.residualRmsAfterM, 10e-6);
     EXPECT_EQ(r.validationPoses, 12);
     EXPECT_LT(r.validationRmsM, 1.5 * r.residualRmsAfterM);
+    // The fit knows each leg's length better than one reading (10 um assumed), by about the
+    // square root of the readings per unknown, sqrt(48 / 6).
+    for (int i = 0; i < kLegCount; ++i) {
+        EXPECT_LT(r.predictedLengthSigmaM[i], 0.6 * CalibrationSettings{}.lengthSigmaM) << i;
+        EXPECT_GT(r.predictedLengthSigmaM[i], 0.2 * CalibrationSettings{}.lengthSigmaM) << i;
+    }
 }
 
 TEST(StewartCalibration, RefusesTooFewOrNonFinitePoses) {
