@@ -26,6 +26,9 @@ struct CalibrateArgs {
     std::string out;
 };
 
+/// How the comment this command writes above the block begins (and is found again by).
+constexpr const char* kCommentStart = "# m3ctl calibrate-platform,";
+
 bool isTopLevelKey(const std::string& line) {
     return !line.empty() && line[0] != ' ' && line[0] != '#' && line[0] != '-';
 }
@@ -40,7 +43,8 @@ std::string triplesYaml(const std::array<Vec3, kLegCount>& v) {
 }
 
 /// `yaml` with stewart.calibration set to the corrections (after the line "stewart:"; an
-/// existing "  calibration:" block of the stewart section is taken out first).
+/// existing "  calibration:" block of the stewart section and this command's comment on it
+/// are taken out first).
 std::string withCalibration(const std::string& yaml, const StewartConfig& s,
                             const std::string& comment) {
     std::vector<std::string> lines;
@@ -55,6 +59,8 @@ std::string withCalibration(const std::string& yaml, const StewartConfig& s,
         } else if (inStewart && line.rfind("  calibration:", 0) == 0) {
             inOldCalibration = true;
             continue;
+        } else if (inStewart && line.rfind("  " + std::string(kCommentStart), 0) == 0) {
+            continue;  // the earlier calibration's own comment
         } else if (inOldCalibration) {
             const bool deeper = line.rfind("   ", 0) == 0 || line.find_first_not_of(' ') ==
                                                                   std::string::npos;
@@ -122,9 +128,9 @@ void addCalibratePlatformCommand(CLI::App& app, Context& context) {
         if (!source) throw UsageError("cannot read " + config.sourcePath);
         char comment[200];
         std::snprintf(comment, sizeof comment,
-                      "# m3ctl calibrate-platform, seed %llu, %d poses: residual %.1f um RMS "
-                      "(layout %.1f um), %.1f um on %d held-out poses",
-                      static_cast<unsigned long long>(args->seed), c.report.fit.poses,
+                      "%s seed %llu, %d poses: residual %.1f um RMS (layout %.1f um), %.1f um "
+                      "on %d held-out poses",
+                      kCommentStart, static_cast<unsigned long long>(args->seed), c.report.fit.poses,
                       1e6 * c.report.fit.residualRmsAfterM, 1e6 * c.report.fit.residualRmsBeforeM,
                       1e6 * c.report.fit.validationRmsM, c.report.fit.validationPoses);
         const std::string written = withCalibration(text.str(), c.calibrated.stewart, comment);

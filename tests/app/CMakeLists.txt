@@ -73,3 +73,14 @@ target_include_directories(m3ctl_montecarlo_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(m3ctl_montecarlo_test m3ctl)
 gtest_discover_tests(m3ctl_montecarlo_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app TIMEOUT 300
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# m3ctl calibrate-platform: the configuration it writes, what simulate does with it, refusals.
+add_executable(m3ctl_calibrate_platform_test m3ctl_calibrate_platform_test.cpp)
+target_link_libraries(m3ctl_calibrate_platform_test PRIVATE m3_config GTest::gtest GTest::gtest_main
+                                                            nlohmann_json::nlohmann_json m3_warnings)
+target_compile_definitions(m3ctl_calibrate_platform_test PRIVATE M3CTL_PATH="$<TARGET_FILE:m3ctl>"
+                                                                 M3_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(m3ctl_calibrate_platform_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(m3ctl_calibrate_platform_test m3ctl)
+gtest_discover_tests(m3ctl_calibrate_platform_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app
+                     TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 
 #include "core/config/ConfigLoader.hpp"
 #include "core/config/ConfigToYaml.hpp"
+#include "core/stewart/StewartGeometry.hpp"
 
 namespace m3 {
 namespace {
@@ -138,6 +139,9 @@ void expectSameConfig(const Config& a, const Config& b) {
     M3_SAME(stewart.maxJointAngleDeg);
     M3_SAME(stewart.encoderCountsPerM);
     M3_SAME(stewart.repeatabilityM);
+    M3_SAME(stewart.calibrationGiven);
+    M3_SAME(stewart.baseJointCorrectionM);
+    M3_SAME(stewart.platformJointCorrectionM);
     M3_SAME(winch.drumDiameterM);
     M3_SAME(winch.gearRatio);
     M3_SAME(winch.encoderPulsesPerRev);
@@ -1147,6 +1151,56 @@ TEST(DeviceConfig, EveryDeviceFieldRoundTrips) {
     EXPECT_EQ(a.poseTracker.address, "10.0.0.7");
     EXPECT_EQ(a.poseTracker.port, 7000);
     expectSameConfig(c, again);
+}
+
+// ---------------------------------------------------------------- the platform's calibration
+
+/// The shipped file with a stewart.calibration block after its "stewart:" line.
+std::string withCalibration(const std::string& base, const std::optional<std::string>& platform) {
+    std::string text = readText(kFast50mPath);
+    std::string block = "  calibration:\n    base_joint_corrections_m: " + base + "\n";
+    if (platform) block += "    platform_joint_corrections_m: " + *platform + "\n";
+    const std::string anchor = "\nstewart:\n";
+    text.insert(text.find(anchor) + anchor.size(), block);
+    return text;
+}
+
+const std::string kSixSmall =
+    "[[1.0e-4, 0, 0], [0, -2.0e-4, 0], [0, 0, 3.0e-4], [0, 0, 0], [0, 0, 0], [5.0e-5, 5.0e-5, 0]]";
+
+TEST(StewartCalibrationConfig, GivenWholeItMovesTheControllersJoints) {
+    const Config none = loadConfig(kFast50mPath);
+    EXPECT_FALSE(none.stewart.calibrationGiven);
+    const Config given = loadConfigFromString(withCalibration(kSixSmall, kSixSmall), kSource);
+    EXPECT_TRUE(given.stewart.calibrationGiven);
+    EXPECT_EQ(given.stewart.baseJointCorrectionM[1], Vec3(0.0, -2e-4, 0.0));
+    EXPECT_EQ(given.stewart.platformJointCorrectionM[5], Vec3(5e-5, 5e-5, 0.0));
+    const StewartGeometry a = StewartGeometry::fromConfig(none.stewart);
+    const StewartGeometry b = StewartGeometry::fromConfig(given.stewart);
+    EXPECT_LT((b.baseJointsM[2] - a.baseJointsM[2] - Vec3(0.0, 0.0, 3e-4)).norm(), 1e-16);
+    EXPECT_LT((b.platformJointsM[0] - a.platformJointsM[0] - Vec3(1e-4, 0.0, 0.0)).norm(), 1e-16);
+    // The snapshot keeps it exactly, and leaves it out when there is none.
+    const Config back = loadConfigFromString(configToYaml(given), kSource);
+    EXPECT_EQ(back.stewart.baseJointCorrectionM, given.stewart.baseJointCorrectionM);
+    EXPECT_EQ(back.stewart.platformJointCorrectionM, given.stewart.platformJointCorrectionM);
+    EXPECT_FALSE(contains(configToYaml(none), "calibration:"));
+}
+
+TEST(StewartCalibrationConfig, HalfACalibrationOrAnOutOfRangeCorrectionIsRefused) {
+    const std::string partial = withCalibration(kSixSmall, std::nullopt);
+    const ConfigError e = errorOf(partial);
+    EXPECT_EQ(e.field(), "stewart.calibration.platform_joint_corrections_m");
+    EXPECT_EQ(e.line(), lineStarting(partial, "  calibration:"));
+    EXPECT_TRUE(contains(e.problem(), "required field is missing")) << e.what();
+    const std::string far =
+        "[[0, 0, 0], [0, 0, 0], [0, 0, 0.006], [0, 0, 0], [0, 0, 0], [0, 0, 0]]";
+    const std::string text = withCalibration(kSixSmall, far);
+    const ConfigError range = errorOf(text);
+    EXPECT_EQ(range.field(), "stewart.calibration.platform_joint_corrections_m[2][2]");
+    EXPECT_EQ(range.line(), lineStarting(text, "    platform_joint_corrections_m:"));
+    EXPECT_TRUE(contains(range.problem(), "≥ -0.005 and ≤ 0.005")) << range.what();
+    const ConfigError five = errorOf(withCalibration("[[0, 0, 0]]", kSixSmall));
+    EXPECT_EQ(five.field(), "stewart.calibration.base_joint_corrections_m");
 }
 
 // ---------------------------------------------------------------- site, sky and observing
