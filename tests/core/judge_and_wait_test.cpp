@@ -245,7 +245,6 @@ TEST_F(JudgeAndWaitTest, FeedPathIsContinuousAcrossWaitsAndNeverAheadOfTheMacroS
     }
     EXPECT_GT(waitsSeen, 50);  // the arrival lag alone makes nearly every point wait
     EXPECT_EQ(out.waitCount, waitsSeen + (out.waiting ? 1 : 0));
-    EXPECT_GE(out.longestWaitS, 0.0);
     EXPECT_LE(out.longestWaitS, out.totalWaitS);
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "core/config/ConfigLoader.hpp"
 #include "core/devices/DeviceUnits.hpp"
@@ -74,5 +75,22 @@ struct TestWorld {
     KinematicPlant plant;
     SimWorld world;
 };
+
+/// Every sample the tracker delivers, in order, until `samples` or maxS of world time.
+inline std::vector<devices::PoseSample> deliveredSamples(TestWorld& w, int samples,
+                                                         double maxS = 200.0) {
+    std::vector<devices::PoseSample> out;
+    out.reserve(static_cast<std::size_t>(samples));
+    std::uint64_t last = 0;
+    const double end = w.world.timeS() + maxS;
+    while (static_cast<int>(out.size()) < samples && w.world.timeS() < end) {
+        w.world.step();
+        devices::PoseSample s;
+        if (!w.tracker().latest(s).ok() || s.sequence == last) continue;
+        last = s.sequence;
+        out.push_back(s);
+    }
+    return out;
+}
 
 }  // namespace m3::sim::test

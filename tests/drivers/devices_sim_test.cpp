@@ -241,22 +241,6 @@ TEST(SimStewartController, LegsAreBrakedUntilEnabled) {
 
 // ---------------------------------------------------------------- tracker
 
-/// Every delivered sample, in order (at most one per 1 ms plant step at 330 Hz).
-std::vector<PoseSample> collect(TestWorld& w, int samples, double maxS = 200.0) {
-    std::vector<PoseSample> out;
-    out.reserve(static_cast<std::size_t>(samples));
-    std::uint64_t last = 0;
-    const double end = w.world.timeS() + maxS;
-    while (static_cast<int>(out.size()) < samples && w.world.timeS() < end) {
-        w.world.step();
-        PoseSample s;
-        if (!w.tracker().latest(s).ok() || s.sequence == last) continue;
-        last = s.sequence;
-        out.push_back(s);
-    }
-    return out;
-}
-
 Transform someCabinPose() {
     return poseToTransform(
         (Vec6() << 1.2, -0.8, 13.5, degToRad(2.0), degToRad(-3.0), degToRad(10.0)).finished());
@@ -266,7 +250,7 @@ TEST(SimPoseTracker, NoiseHasTheConfiguredStatistics) {
     TestWorld w;
     w.plant.setCabinPose(someCabinPose());
     w.activateAll();
-    const std::vector<PoseSample> samples = collect(w, 20000);
+    const std::vector<PoseSample> samples = deliveredSamples(w, 20000);
     ASSERT_EQ(samples.size(), 20000u);
     const Transform truth = someCabinPose();
     Vec3 sum = Vec3::Zero(), sumSq = Vec3::Zero(), rotSum = Vec3::Zero(), rotSq = Vec3::Zero();
@@ -302,7 +286,7 @@ TEST(SimPoseTracker, SamplesAt330HzWithIncreasingSequenceNumbers) {
     TestWorld w;
     w.activateAll();
     const double start = w.world.timeS();
-    const std::vector<PoseSample> samples = collect(w, 3300);
+    const std::vector<PoseSample> samples = deliveredSamples(w, 3300);
     ASSERT_EQ(samples.size(), 3300u);
     for (std::size_t k = 1; k < samples.size(); ++k) {
         ASSERT_EQ(samples[k].sequence, samples[k - 1].sequence + 1);  // no dropouts configured
@@ -349,7 +333,7 @@ TEST(SimPoseTracker, DropoutsAreCountedAndShowAsGaps) {
     settings.tracker.dropoutProbability = 0.02;
     TestWorld w(settings);
     w.activateAll();
-    const std::vector<PoseSample> samples = collect(w, 20000);
+    const std::vector<PoseSample> samples = deliveredSamples(w, 20000);
     ASSERT_EQ(samples.size(), 20000u);
     std::uint64_t gaps = samples.front().sequence - 1;
     for (std::size_t k = 1; k < samples.size(); ++k) {
@@ -373,7 +357,7 @@ TEST(SimPoseTracker, RandomBeamBreaksComeAndGo) {
     TestWorld w(settings);
     w.activateAll();
     int broken = 0, searching = 0, locked = 0;
-    for (const PoseSample& s : collect(w, 33000)) {  // 100 s
+    for (const PoseSample& s : deliveredSamples(w, 33000)) {  // 100 s
         if (s.lock == TrackerLock::BeamBroken) ++broken;
         if (s.lock == TrackerLock::Searching) ++searching;
         if (s.lock == TrackerLock::Locked) {

@@ -17,19 +17,6 @@ namespace {
 using devices::PoseSample;
 using devices::TrackerLock;
 
-std::vector<PoseSample> delivered(TestWorld& w, int samples) {
-    std::vector<PoseSample> out;
-    std::uint64_t last = 0;
-    for (int k = 0; k < 100000 && static_cast<int>(out.size()) < samples; ++k) {
-        w.world.step();
-        PoseSample s;
-        if (!w.tracker().latest(s).ok() || s.sequence == last) continue;
-        last = s.sequence;
-        out.push_back(s);
-    }
-    return out;
-}
-
 SimSettings noiseless() {
     SimSettings s = quietSettings();
     s.tracker.positionNoiseM = 0.0;
@@ -50,7 +37,7 @@ TEST(TrackerInstrument, SystematicErrorHasItsSigmaAndTimeConstant) {
         TestWorld w(settings);
         w.plant.setCabinPose(truth);
         w.activateAll();
-        const std::vector<PoseSample> s = delivered(w, 331);
+        const std::vector<PoseSample> s = deliveredSamples(w, 331);
         ASSERT_EQ(s.size(), 331u);
         lagS = s[330].timestampS - s[0].timestampS;
         for (int a = 0; a < 3; ++a) {
@@ -85,7 +72,7 @@ TEST(TrackerInstrument, LatencyJittersWithinItsBoundsAndKeepsTheOrder) {
     settings.tracker.latencyJitterS = 0.005;  // above the 3 ms period: would overtake
     TestWorld w(settings);
     w.activateAll();
-    const std::vector<PoseSample> s = delivered(w, 3000);
+    const std::vector<PoseSample> s = deliveredSamples(w, 3000);
     ASSERT_GT(s.size(), 2000u);  // some are overtaken within one step and never seen
     double lo = 1.0, hi = 0.0;
     for (std::size_t k = 0; k < s.size(); ++k) {
@@ -135,7 +122,7 @@ TEST(TrackerInstrument, SamplesFallAtTheTrackersOwnInstants) {
         settings.seed = seed;
         TestWorld w(settings);
         w.activateAll();
-        const std::vector<PoseSample> s = delivered(w, 3301);
+        const std::vector<PoseSample> s = deliveredSamples(w, 3301);
         ASSERT_EQ(s.size(), 3301u);
         const double periodS = (s.back().timestampS - s.front().timestampS) / 3300.0;
         ppm.push_back((1.0 / 330.0 / periodS - 1.0) * 1e6);
