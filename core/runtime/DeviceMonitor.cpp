@@ -233,11 +233,13 @@ bool DeviceMonitor::checkLegs(const devices::Result& read, const devices::Stewar
             }
             if (step != 0 || !streaming || !wasStreaming_) {
                 commandAtMove_[k] = commandedCounts[k];
+                countMovedAtS_[k] = feedback.timestampS;
                 continue;
             }
             const double drivenM = static_cast<double>(commandedCounts[k] - commandAtMove_[k]) /
                                    settings_.legCountsPerM;
-            if (std::abs(drivenM) > settings_.legFrozenM) {
+            const double standingS = feedback.timestampS - countMovedAtS_[k];
+            if (std::abs(drivenM) > settings_.legFrozenM && standingS >= settings_.legFrozenMinS) {
                 scratch_.format(
                     "leg %d encoder frozen: its setpoint moved %.3f mm since its count last moved",
                     i + 1, 1e3 * drivenM);
@@ -248,6 +250,7 @@ bool DeviceMonitor::checkLegs(const devices::Result& read, const devices::Stewar
         if (!good) return false;
     } else {
         commandAtMove_ = commandedCounts;
+        countMovedAtS_.fill(feedback.timestampS);
     }
     wasStreaming_ = streaming;
     legsSeeded_ = true;

@@ -11,7 +11,10 @@
 // the watchdog (10 ms) plus one cycle; corrupt frame, impossible count, jump: the first read
 // that shows it; a frozen winch encoder: once the card has emitted winchFrozenPulses (0.5 mm of
 // cable) without the count moving; a frozen leg encoder: once its setpoint has moved
-// legFrozenM (30 µm, 50 counts) from where the count last moved.
+// legFrozenM (30 µm, 50 counts) from where the count last moved and the count has stood for
+// legFrozenMinS (0.1 s). A leg that reverses stands still for a while at its turning point
+// while its setpoint is already on its way back: a heavy platform's leg turning at 10 mm/s^2
+// reads under one count (0.6 µm) a cycle for about 40 ms.
 //
 // Allocation-free, no exceptions: it runs in the control loop.
 #include <array>
@@ -41,6 +44,7 @@ struct DeviceMonitorSettings {
     double legMaxSpeedMPerS = 0.3;
     double legPlausibleCounts = 1e6;
     double legFrozenM = 3e-5;
+    double legFrozenMinS = 0.1;
 
     static DeviceMonitorSettings fromConfig(const Config& config, const SafetyLimits& limits);
 };
@@ -116,6 +120,7 @@ class DeviceMonitor {
     double legsTimeS_ = 0.0;
     std::array<std::int64_t, kLegCount> legCounts_{};
     std::array<std::int64_t, kLegCount> commandAtMove_{};
+    std::array<double, kLegCount> countMovedAtS_{};  ///< feedback time the count last moved
     bool wasStreaming_ = false;
 };
 

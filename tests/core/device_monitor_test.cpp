@@ -169,8 +169,28 @@ TEST_F(DeviceMonitorTest, ALegEncoderThatStandsWhileItsSetpointMovesIsFrozen) {
         ++cycles;
     }
     EXPECT_FALSE(good);
-    EXPECT_NEAR(cycles, settings.legFrozenM * countsPerM / 2.0, 2.0);
+    // Both: the setpoint 50 counts on (25 cycles) and the count standing 0.1 s (33 cycles).
+    EXPECT_NEAR(cycles,
+                std::max(settings.legFrozenM * countsPerM / 2.0, settings.legFrozenMinS / kPeriodS),
+                2.0);
     EXPECT_TRUE(has(conditions(), AlarmCode::FeedbackContradicts, "leg 3 encoder frozen"));
+}
+
+TEST_F(DeviceMonitorTest, ALegStandingAtItsTurningPointIsNotFrozen) {
+    // The setpoint runs 0.1 mm back in 40 ms (at 2.5 mm/s) while the leg, still turning,
+    // reads the same count; then the count moves again.
+    const double countsPerM = settings.legCountsPerM;
+    double t = 0.0;
+    ASSERT_TRUE(readLegs(t, true));
+    const int turning = static_cast<int>(std::round(0.04 / kPeriodS));
+    const double countsPerCycle = 1e-4 * countsPerM / turning;
+    for (int c = 1; c <= turning; ++c) {
+        commanded[1] = -static_cast<std::int64_t>(std::llround(c * countsPerCycle));
+        ASSERT_TRUE(readLegs(t += kPeriodS, true)) << c;
+    }
+    EXPECT_FALSE(has(conditions(), AlarmCode::FeedbackContradicts, "leg 2 encoder frozen"));
+    legs.lengthCounts[1] = -5;
+    EXPECT_TRUE(readLegs(t += kPeriodS, true));
 }
 
 TEST_F(DeviceMonitorTest, ARefusedCommandIsAFaultAtOnceALostOneOnlyPastTheWatchdog) {
