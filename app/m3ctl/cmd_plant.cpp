@@ -1,4 +1,5 @@
-// m3ctl plant: the physics plant run open loop, to inspect its dynamics. The cabin starts at
+// m3ctl plant: the physics plant run open loop, to inspect its dynamics: the configuration's
+// own plant section (errors, cable modes, towers, wind), as simulate runs it. The cabin starts at
 // rest where the plant's own (perturbed) machine hangs it for the cable lengths the nominal
 // model gives for the zenith pose (theta by the planner); the legs stay at home; the winches
 // hold, or one steps at t = 1 s through its position reference (as the pulse card would
@@ -20,6 +21,7 @@
 #include "core/stewart/StewartKinematics.hpp"
 #include "core/trajectory/CabinStart.hpp"
 #include "core/workspace/ReferencePaths.hpp"
+#include "drivers/sim/SimSettingsLoader.hpp"
 #include "drivers/sim/plant/Plant.hpp"
 
 namespace m3::cli {
@@ -65,11 +67,15 @@ void addPlantCommand(CLI::App& app, Context& context) {
     cmd->add_option("--duration", args->durationS, "simulated time (s)")
         ->required()
         ->check(finiteIn(positiveUpTo(1e5)));
-    cmd->add_option("--wind", args->windMPerS, "mean wind speed (m/s), 15 % turbulence")
-        ->check(finiteIn(closedRange(0.0, 60.0)));
-    cmd->add_option("--wind-azimuth", args->windAzimuthDeg,
-                    "azimuth the wind blows towards (deg from global X)")
-        ->check(finiteIn(kAngleDeg));
+    CLI::Option* wind =
+        cmd->add_option("--wind", args->windMPerS,
+                        "mean wind speed (m/s; default: the configuration's plant.wind)")
+            ->check(finiteIn(closedRange(0.0, 60.0)));
+    CLI::Option* windAzimuth =
+        cmd->add_option("--wind-azimuth", args->windAzimuthDeg,
+                        "azimuth the wind blows towards (deg from global X; default: the "
+                        "configuration's)")
+            ->check(finiteIn(kAngleDeg));
     cmd->add_option("--seed", args->seed, "the machine's errors (0: exactly the nominal machine)")
         ->transform(seedNumber())
         ->capture_default_str();
@@ -82,7 +88,7 @@ void addPlantCommand(CLI::App& app, Context& context) {
         ->check(finiteIn(openRange(0.0, std::numeric_limits<double>::infinity())))
         ->capture_default_str();
     cmd->add_option("--out", args->out, "CSV file to write")->required();
-    cmd->callback([args, &context] {
+    cmd->callback([args, wind, windAzimuth, &context] {
         const double durationS = args->durationS;
         const double windMPerS = args->windMPerS;
         const double windAzimuthDeg = args->windAzimuthDeg;
@@ -110,9 +116,10 @@ void addPlantCommand(CLI::App& app, Context& context) {
         const Vec6& planned = start.cabinPose;
         const std::array<double, kCableCount>& lengths = start.lengthsM;
 
-        sim::PlantSettings settings;
-        settings.wind.meanSpeedMPerS = windMPerS;
-        settings.wind.towardsAzimuthDeg = windAzimuthDeg;
+        // The configuration's own plant (its dynamics, errors and wind), as simulate runs it.
+        sim::PlantSettings settings = sim::loadSimSettings(config.sourcePath).plant;
+        if (wind->count() > 0) settings.wind.meanSpeedMPerS = windMPerS;
+        if (windAzimuth->count() > 0) settings.wind.towardsAzimuthDeg = windAzimuthDeg;
         const std::string problem = settings.validate();
         if (!problem.empty()) throw UsageError(problem);
         const double stepS = settings.timing.stepS;
@@ -168,7 +175,7 @@ void addPlantCommand(CLI::App& app, Context& context) {
                   {"columns", 7 + 2 * kCableCount + kLegCount},
                   {"duration_s", plant.timeS()},
                   {"seed", args->seed},
-                  {"wind_m_per_s", windMPerS},
+                  {"wind_m_per_s", settings.wind.meanSpeedMPerS},
                   {"plant_step_s", plant.stepS()},
                   {"substeps", plant.substeps()},
                   {"planned_pose_m_deg", poseToJsonDeg(planned)},

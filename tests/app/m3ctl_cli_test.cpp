@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -42,8 +43,32 @@ TEST(M3ctl, HelpDocumentsEveryCommand) {
     const CliRun run = m3ctl("--help");
     EXPECT_EQ(run.exitCode, 0);
     for (const char* command : {"geometry", "catenary", "statics", "plan-theta", "stewart-ik",
-                                "stewart-fk", "feed-frame", "preadjust", "workspace"})
+                                "stewart-fk", "feed-frame", "preadjust", "workspace",
+                                "calibrate-platform"})
         EXPECT_NE(run.out.find(command), std::string::npos) << command;
+}
+
+TEST(M3ctl, PlantRunsTheConfigurationsOwnWorld) {
+    // The configuration's plant section, its 1.2 m/s wind included, unless --wind says else;
+    // the wind moves the cabin off its rest.
+    const std::string csv = ::testing::TempDir() + "plant_" + std::to_string(getpid()) + ".csv";
+    const CliRun given = m3ctl("plant --duration 2 --out " + csv);
+    ASSERT_EQ(given.exitCode, 0) << given.err;
+    EXPECT_EQ(given.json()["wind_m_per_s"].get<double>(), 1.2);
+    const CliRun calm = m3ctl("plant --duration 2 --wind 0 --out " + csv);
+    ASSERT_EQ(calm.exitCode, 0) << calm.err;
+    EXPECT_EQ(calm.json()["wind_m_per_s"].get<double>(), 0.0);
+    const auto moved = [](const nlohmann::json& j) {
+        double sum = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = j["final_pose_m_deg"][k].get<double>() -
+                             j["settled_pose_m_deg"][k].get<double>();
+            sum += d * d;
+        }
+        return std::sqrt(sum);
+    };
+    EXPECT_GT(moved(given.json()), 3.0 * moved(calm.json()));
+    std::remove(csv.c_str());
 }
 
 TEST(M3ctl, PlanThetaContract) {
