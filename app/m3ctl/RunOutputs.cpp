@@ -326,8 +326,8 @@ Json platformCalibrationJson(const PlatformCalibrationReport& report) {
           {"calibrated_rms", um(f.residualRmsAfterM)},
           {"calibrated_max", um(f.residualMaxAfterM)},
           {"calibrated_rms_per_leg", legRms},
-          {"held_out_rms", fitted && f.validationPoses > 0 ? Json(1e6 * f.validationRmsM)
-                                                            : Json(nullptr)},
+          {"held_out_rms",
+           fitted && f.validationPoses > 0 ? Json(1e6 * f.validationRmsM) : Json(nullptr)},
           {"held_out_poses", f.validationPoses}}},
         {"predicted_length_sigma_um_per_leg", legSigma},
         {"base_joint_corrections_mm", corrections(f.baseJointCorrectionM)},

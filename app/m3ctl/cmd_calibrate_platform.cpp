@@ -62,8 +62,8 @@ std::string withCalibration(const std::string& yaml, const StewartConfig& s,
         } else if (inStewart && line.rfind("  " + std::string(kCommentStart), 0) == 0) {
             continue;  // the earlier calibration's own comment
         } else if (inOldCalibration) {
-            const bool deeper = line.rfind("   ", 0) == 0 || line.find_first_not_of(' ') ==
-                                                                  std::string::npos;
+            const bool deeper =
+                line.rfind("   ", 0) == 0 || line.find_first_not_of(' ') == std::string::npos;
             if (deeper) continue;
             inOldCalibration = false;
         }
@@ -130,14 +130,16 @@ void addCalibratePlatformCommand(CLI::App& app, Context& context) {
         std::snprintf(comment, sizeof comment,
                       "%s seed %llu, %d poses: residual %.1f um RMS (layout %.1f um), %.1f um "
                       "on %d held-out poses",
-                      kCommentStart, static_cast<unsigned long long>(args->seed), c.report.fit.poses,
-                      1e6 * c.report.fit.residualRmsAfterM, 1e6 * c.report.fit.residualRmsBeforeM,
-                      1e6 * c.report.fit.validationRmsM, c.report.fit.validationPoses);
+                      kCommentStart, static_cast<unsigned long long>(args->seed),
+                      c.report.fit.poses, 1e6 * c.report.fit.residualRmsAfterM,
+                      1e6 * c.report.fit.residualRmsBeforeM, 1e6 * c.report.fit.validationRmsM,
+                      c.report.fit.validationPoses);
         const std::string written = withCalibration(text.str(), c.calibrated.stewart, comment);
         // Loaded back as the loader will read it: the corrections must come back exactly.
         const Config back = loadConfigFromString(written, args->out);
         for (int i = 0; i < kLegCount; ++i) {
-            if (back.stewart.baseJointCorrectionM[i] != c.calibrated.stewart.baseJointCorrectionM[i] ||
+            if (back.stewart.baseJointCorrectionM[i] !=
+                    c.calibrated.stewart.baseJointCorrectionM[i] ||
                 back.stewart.platformJointCorrectionM[i] !=
                     c.calibrated.stewart.platformJointCorrectionM[i])
                 throw RefusedError("the written configuration does not read back the corrections");

@@ -209,10 +209,10 @@ bool SimSession::bringUp(std::string& reason) {
     return true;
 }
 
-PlatformCalibrationReport SimSession::calibratePlatform(
-    const PlatformCalibrationOptions& options) {
-    PlatformCalibrationRun run(*controller_, world_->poseTracker(), world_->feedTargetTracker(),
-                               config_, [this] { cycleOnce(); }, controlPeriodS_);
+PlatformCalibrationReport SimSession::calibratePlatform(const PlatformCalibrationOptions& options) {
+    PlatformCalibrationRun run(
+        *controller_, world_->poseTracker(), world_->feedTargetTracker(), config_,
+        [this] { cycleOnce(); }, controlPeriodS_);
     return run.run(options);
 }
 

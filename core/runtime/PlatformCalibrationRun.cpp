@@ -188,8 +188,8 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
     // Back to where the legs started.
     for (int leg = 0; leg < kLegCount; ++leg) {
         while (std::abs(offsetM[leg]) > 1e-9) {
-            const double stepM = std::copysign(std::min(options.legStepM, std::abs(offsetM[leg])),
-                                               -offsetM[leg]);
+            const double stepM =
+                std::copysign(std::min(options.legStepM, std::abs(offsetM[leg])), -offsetM[leg]);
             std::string why;
             if (!jogLeg(leg, stepM, options.jogSpeedFraction, options.jogTimeoutS, why))
                 return fail("returning leg " + std::to_string(leg + 1) + ": " + why);
@@ -212,8 +212,9 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
     // mounted elsewhere than the feed, or a different machine, not a calibration.
     constexpr double kLargestCorrectionM = 0.005;
     for (int i = 0; i < kLegCount; ++i) {
-        const double largest = std::max(report.fit.baseJointCorrectionM[i].cwiseAbs().maxCoeff(),
-                                        report.fit.platformJointCorrectionM[i].cwiseAbs().maxCoeff());
+        const double largest =
+            std::max(report.fit.baseJointCorrectionM[i].cwiseAbs().maxCoeff(),
+                     report.fit.platformJointCorrectionM[i].cwiseAbs().maxCoeff());
         if (largest > kLargestCorrectionM) {
             char text[160];
             std::snprintf(text, sizeof text,
@@ -224,8 +225,8 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
             return report;
         }
     }
-    const StewartGeometry corrected = correctedGeometry(
-        layout, report.fit.baseJointCorrectionM, report.fit.platformJointCorrectionM);
+    const StewartGeometry corrected = correctedGeometry(layout, report.fit.baseJointCorrectionM,
+                                                        report.fit.platformJointCorrectionM);
     const Vec6& start = report.poses.front().legLengthsM;
     const StewartFkResult before = forwardKinematics(layout, start, layout.homePose);
     const StewartFkResult after = forwardKinematics(corrected, start, layout.homePose);

@@ -151,11 +151,10 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
             Row6 g;
             (void)legLength(layout, leg, p.platformInBase, fit.correction, &g);
             varianceSum += (g * fit.covariance * g.transpose())(0, 0);
-            const double before =
-                legLength(layout, leg, p.platformInBase, Vec6::Zero(), nullptr) - p.legLengthsM[leg];
-            const double after =
-                legLength(layout, leg, p.platformInBase, fit.correction, nullptr) -
-                p.legLengthsM[leg];
+            const double before = legLength(layout, leg, p.platformInBase, Vec6::Zero(), nullptr) -
+                                  p.legLengthsM[leg];
+            const double after = legLength(layout, leg, p.platformInBase, fit.correction, nullptr) -
+                                 p.legLengthsM[leg];
             sumBefore += before * before;
             legSum += after * after;
             result.residualMaxAfterM = std::max(result.residualMaxAfterM, std::abs(after));
@@ -169,9 +168,9 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
             const LegFit partial = fitLeg(layout, leg, poses, settings, fitted);
             for (std::size_t k = 0; k < poses.size(); ++k) {
                 if (fitted(k)) continue;
-                const double held = legLength(layout, leg, poses[k].platformInBase,
-                                              partial.correction, nullptr) -
-                                    poses[k].legLengthsM[leg];
+                const double held =
+                    legLength(layout, leg, poses[k].platformInBase, partial.correction, nullptr) -
+                    poses[k].legLengthsM[leg];
                 sumValidation += held * held;
                 ++validationCount;
             }

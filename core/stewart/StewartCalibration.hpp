@@ -28,7 +28,7 @@
 namespace m3 {
 
 struct CalibrationPose {
-    Vec6 legLengthsM = Vec6::Zero();                  ///< joint to joint, from the encoders
+    Vec6 legLengthsM = Vec6::Zero();                   ///< joint to joint, from the encoders
     Transform platformInBase = Transform::Identity();  ///< measured
 };
 

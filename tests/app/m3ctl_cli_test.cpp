@@ -42,9 +42,9 @@ CliRun m3ctl(const std::string& args) {
 TEST(M3ctl, HelpDocumentsEveryCommand) {
     const CliRun run = m3ctl("--help");
     EXPECT_EQ(run.exitCode, 0);
-    for (const char* command : {"geometry", "catenary", "statics", "plan-theta", "stewart-ik",
-                                "stewart-fk", "feed-frame", "preadjust", "workspace",
-                                "calibrate-platform"})
+    for (const char* command :
+         {"geometry", "catenary", "statics", "plan-theta", "stewart-ik", "stewart-fk", "feed-frame",
+          "preadjust", "workspace", "calibrate-platform"})
         EXPECT_NE(run.out.find(command), std::string::npos) << command;
 }
 
@@ -61,8 +61,8 @@ TEST(M3ctl, PlantRunsTheConfigurationsOwnWorld) {
     const auto moved = [](const nlohmann::json& j) {
         double sum = 0.0;
         for (int k = 0; k < 3; ++k) {
-            const double d = j["final_pose_m_deg"][k].get<double>() -
-                             j["settled_pose_m_deg"][k].get<double>();
+            const double d =
+                j["final_pose_m_deg"][k].get<double>() - j["settled_pose_m_deg"][k].get<double>();
             sum += d * d;
         }
         return std::sqrt(sum);

@@ -22,8 +22,8 @@ StewartGeometry layout() {
 }
 
 struct Machine {
-    StewartGeometry built;     ///< the joints as built
-    Vec6 encoderOffsetM;       ///< true length minus what the encoder gives
+    StewartGeometry built;  ///< the joints as built
+    Vec6 encoderOffsetM;    ///< true length minus what the encoder gives
 };
 
 Machine drawMachine(std::mt19937& rng, double jointSigmaM, double offsetSigmaM) {
@@ -48,9 +48,9 @@ Vec6 randomPose(std::mt19937& rng, double translationM, double angleDeg) {
 }
 
 struct Noise {
-    double lengthM = 0.0;     ///< encoder, per reading
-    double positionM = 0.0;   ///< the measured platform position, per axis
-    double rotationRad = 0.0; ///< the measured platform orientation, per axis
+    double lengthM = 0.0;      ///< encoder, per reading
+    double positionM = 0.0;    ///< the measured platform position, per axis
+    double rotationRad = 0.0;  ///< the measured platform orientation, per axis
 };
 
 std::vector<CalibrationPose> measure(const Machine& m, std::mt19937& rng, int count,

@@ -69,7 +69,8 @@ TEST(PlatformCalibration, CommissioningBringsTheFeedsOrientationWithinTheGoal) {
     // feed target's own seat, 0.3' per axis); the worst axis's position 0.48 -> 0.10 mm RMS.
     EXPECT_GT(plain.feedOrientationErrorArcmin.rms, 2.0);
     EXPECT_LT(calibrated.feedOrientationErrorArcmin.rms, 1.0);
-    EXPECT_LT(calibrated.feedOrientationErrorArcmin.rms, 0.4 * plain.feedOrientationErrorArcmin.rms);
+    EXPECT_LT(calibrated.feedOrientationErrorArcmin.rms,
+              0.4 * plain.feedOrientationErrorArcmin.rms);
     const double plainMm = test::worstAxis(plain.feedErrorMm, false);
     const double calibratedMm = test::worstAxis(calibrated.feedErrorMm, false);
     EXPECT_LT(calibratedMm, 0.15);

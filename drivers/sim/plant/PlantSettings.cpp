@@ -49,8 +49,8 @@ std::string PlantSettings::validate() const {
     c.check("errors.bedding_in_strain_sigma", errors.beddingInStrainSigma, 0.0, 0.005);
     c.check("errors.feed_target_registration_sigma_m", errors.feedTargetRegistrationSigmaM, 0.0,
             0.01);
-    c.check("errors.feed_target_registration_sigma_deg", errors.feedTargetRegistrationSigmaDeg,
-            0.0, 1.0);
+    c.check("errors.feed_target_registration_sigma_deg", errors.feedTargetRegistrationSigmaDeg, 0.0,
+            1.0);
 
     c.check("wind.mean_speed_m_per_s", wind.meanSpeedMPerS, 0.0, 60.0);
     c.check("wind.towards_azimuth_deg", wind.towardsAzimuthDeg, -360.0, 360.0);
