@@ -49,8 +49,8 @@ struct CalibrationResult {
     Status status = Status::InvalidInput;
     std::string reason;  ///< why not Ok
     int poses = 0;
-    std::array<Vec3, kLegCount> baseJointCorrectionM{};
-    std::array<Vec3, kLegCount> platformJointCorrectionM{};
+    std::array<Vec3, kLegCount> baseJointCorrectionM = StewartConfig::zeroVectors();
+    std::array<Vec3, kLegCount> platformJointCorrectionM = StewartConfig::zeroVectors();
     /// RMS over all poses and legs of measured minus predicted length, with the layout
     /// (before) and with the corrections (after), and the largest after.
     double residualRmsBeforeM = 0.0;

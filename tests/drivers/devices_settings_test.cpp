@@ -128,9 +128,9 @@ TEST(SimSettingsLoader, EveryPlantNumberIsRangeChecked) {
         }
         ++checked;
     }
-    // seed + 44 plant fields (27 + 10 of the machine's own build + wind.gust_spectrum,
+    // seed + 46 plant fields (27 + 12 of the machine's own build + wind.gust_spectrum,
     // 3 cables, 3 towers) + 19 tracker fields
-    EXPECT_EQ(checked, 64);
+    EXPECT_EQ(checked, 66);
 }
 
 TEST(SimSettingsLoader, ErrorsReadLikeTheCoreLoaders) {

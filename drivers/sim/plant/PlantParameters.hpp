@@ -34,8 +34,10 @@ struct PlantParameters {
     Vec3 cabinCogM = Vec3::Zero();  ///< the cabin alone, cabin frame
     /// True joint positions minus nominal: base joints in the base frame, platform joints in
     /// the platform frame.
-    std::array<Vec3, kLegCount> baseJointOffsetM{};
-    std::array<Vec3, kLegCount> platformJointOffsetM{};
+    /// (Zero-filled: Eigen leaves a default-constructed vector uninitialised, and seed 0 draws
+    /// none.)
+    std::array<Vec3, kLegCount> baseJointOffsetM = StewartConfig::zeroVectors();
+    std::array<Vec3, kLegCount> platformJointOffsetM = StewartConfig::zeroVectors();
     /// True pose of the Stewart base frame in the cabin frame (nominal: the configured
     /// translation, no rotation).
     Transform baseInCabin = Transform::Identity();
