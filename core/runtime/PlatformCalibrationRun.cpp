@@ -74,6 +74,7 @@ void PlatformCalibrationRun::waitS(double durationS) {
 bool PlatformCalibrationRun::jogLeg(int leg, double stepM, double speedFraction, double timeoutS,
                                     std::string& reason) {
     const std::uint64_t finishedBefore = controller_.snapshot().jog.finished;
+    const std::uint64_t reasonsBefore = controller_.snapshot().jog.reasonSequence;
     const CommandResult r =
         controller_.jog(JogRequest::increment(JogKind::Leg, leg, stepM, speedFraction));
     if (!r.accepted) {
@@ -84,12 +85,34 @@ bool PlatformCalibrationRun::jogLeg(int leg, double stepM, double speedFraction,
         cycle_();
         elapsedS_ += periodS_;
         const JogStatus& jog = controller_.snapshot().jog;
-        if (jog.finished > finishedBefore && !jog.active) return true;
+        if (jog.finished > finishedBefore && !jog.active) {
+            // Ended, or stopped or cancelled with its reason.
+            if (jog.reasonSequence == reasonsBefore) return true;
+            reason = jog.reason.c_str();
+            return false;
+        }
     }
     char text[96];
     std::snprintf(text, sizeof text, "leg %d jog did not end within %.0f s", leg + 1, timeoutS);
     reason = text;
     return false;
+}
+
+bool PlatformCalibrationRun::returnLegs(Vec6& offsetM, const PlatformCalibrationOptions& options,
+                                        std::string& reason) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+        while (std::abs(offsetM[leg]) > 1e-9) {
+            const double stepM =
+                std::copysign(std::min(options.legStepM, std::abs(offsetM[leg])), -offsetM[leg]);
+            std::string why;
+            if (!jogLeg(leg, stepM, options.jogSpeedFraction, options.jogTimeoutS, why)) {
+                reason = "returning leg " + std::to_string(leg + 1) + ": " + why;
+                return false;
+            }
+            offsetM[leg] += stepM;
+        }
+    }
+    return true;
 }
 
 PlatformCalibrationRun::Averages PlatformCalibrationRun::average(double durationS) {
@@ -131,8 +154,15 @@ PlatformCalibrationRun::Averages PlatformCalibrationRun::average(double duration
 PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationOptions& options) {
     PlatformCalibrationReport report;
     elapsedS_ = 0.0;
+    Vec6 offsetM = Vec6::Zero();  // each leg's jogs so far
     const auto fail = [&](const std::string& why) {
         report.reason = why;
+        // The legs go back to where they started whatever stopped the run (jogs need no
+        // tracker); if that fails too, the reason says so.
+        std::string back;
+        if (controller_.supervisor().state() == SupervisorState::Homed &&
+            !returnLegs(offsetM, options, back))
+            report.reason += "; the legs were not returned: " + back;
         report.durationS = elapsedS_;
         (void)feedTarget_.deactivate();
         return report;
@@ -158,7 +188,6 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
         elapsedS_ += periodS_;
     }
 
-    Vec6 offsetM = Vec6::Zero();
     for (int k = 0; k < options.poses; ++k) {
         if (k > 0) {
             const int leg = (k - 1) % kLegCount;
@@ -185,16 +214,12 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
         if (!a.ok) return fail("pose " + std::to_string(k) + ": " + a.reason);
         report.poses.push_back(a.pose);
     }
-    // Back to where the legs started.
-    for (int leg = 0; leg < kLegCount; ++leg) {
-        while (std::abs(offsetM[leg]) > 1e-9) {
-            const double stepM =
-                std::copysign(std::min(options.legStepM, std::abs(offsetM[leg])), -offsetM[leg]);
-            std::string why;
-            if (!jogLeg(leg, stepM, options.jogSpeedFraction, options.jogTimeoutS, why))
-                return fail("returning leg " + std::to_string(leg + 1) + ": " + why);
-            offsetM[leg] += stepM;
-        }
+    std::string back;
+    if (!returnLegs(offsetM, options, back)) {
+        report.reason = back;
+        report.durationS = elapsedS_;
+        (void)feedTarget_.deactivate();
+        return report;
     }
     (void)feedTarget_.deactivate();
 

@@ -6,7 +6,7 @@
 // target and the legs' encoders are averaged. The pose of the feed target in the base frame,
 //     B^-1 T_cabin^-1 T_feed       (B the configured base frame in the cabin frame),
 // and the encoder lengths are what core/stewart/StewartCalibration fits the joints to. At the
-// end the legs are jogged back to where they started.
+// end, or when anything stops the run, the legs are jogged back to where they started.
 //
 // The run is the caller's clock: `cycle` advances the machine by one control period and runs
 // the controller's cycle (a simulated world, or the real loop's wait). It uses no device the
@@ -73,6 +73,8 @@ class PlatformCalibrationRun {
     /// One leg jog to its end; false with the reason when refused or not ended in time.
     bool jogLeg(int leg, double stepM, double speedFraction, double timeoutS, std::string& reason);
     Averages average(double durationS);
+    /// Jogs each leg back by its offset (zeroed as it goes); false with the reason.
+    bool returnLegs(Vec6& offsetM, const PlatformCalibrationOptions& options, std::string& reason);
 
     Controller& controller_;
     devices::PoseTracker& cabinTarget_;

@@ -87,6 +87,9 @@ TEST(PlatformCalibration, RefusesUnlessHomedAndFailsWithTheBeamBroken) {
 
     std::string reason;
     ASSERT_TRUE(session.bringUp(reason)) << reason;
+    for (int c = 0; c < 100000 && session.controller().movingToHome(); ++c) session.cycle();
+    session.advance(1.0);
+    const Vec6 startLegsM = session.controller().snapshot().measuredLegsM;
     // The beam breaks for good two seconds in, while the legs move to the first poses.
     sim::FaultSpec beam;
     beam.device = sim::FaultDevice::PoseTracker;
@@ -97,6 +100,12 @@ TEST(PlatformCalibration, RefusesUnlessHomedAndFailsWithTheBeamBroken) {
     r = session.calibratePlatform(PlatformCalibrationOptions{});
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.reason.find("too few samples"), std::string::npos) << r.reason;
+    EXPECT_EQ(r.reason.find("not returned"), std::string::npos) << r.reason;
+    // The legs are back where they started (the jogs undone without the tracker).
+    session.advance(1.0);
+    const Vec6 legsM = session.controller().snapshot().measuredLegsM;
+    EXPECT_LT((legsM - startLegsM).cwiseAbs().maxCoeff(), 5e-6) << (legsM - startLegsM).transpose();
+    EXPECT_EQ(session.controller().supervisor().state(), SupervisorState::Homed);
     EXPECT_FALSE(session.world().feedTargetTracker().status().state ==
                  devices::LifecycleState::Active);
 }
