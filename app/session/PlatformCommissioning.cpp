@@ -18,10 +18,8 @@ PlatformCommissioning commissionPlatform(const Config& config, const sim::SimSet
     }
     out.report = session.calibratePlatform(options);
     if (!out.report.ok) return out;
-    StewartConfig& s = out.calibrated.stewart;
-    s.calibrationGiven = true;
-    s.baseJointCorrectionM = out.report.fit.baseJointCorrectionM;
-    s.platformJointCorrectionM = out.report.fit.platformJointCorrectionM;
+    out.calibrated.stewart.setCalibration(out.report.fit.baseJointCorrectionM,
+                                          out.report.fit.platformJointCorrectionM);
     return out;
 }
 

@@ -71,6 +71,19 @@ struct StewartConfig {
     std::array<Vec3, kLegCount> baseJointCorrectionM = zeroVectors();
     std::array<Vec3, kLegCount> platformJointCorrectionM = zeroVectors();
 
+    void setCalibration(const std::array<Vec3, kLegCount>& baseM,
+                        const std::array<Vec3, kLegCount>& platformM) {
+        calibrationGiven = true;
+        baseJointCorrectionM = baseM;
+        platformJointCorrectionM = platformM;
+    }
+    /// The layout as drawn: no calibration.
+    void clearCalibration() {
+        calibrationGiven = false;
+        baseJointCorrectionM = zeroVectors();
+        platformJointCorrectionM = zeroVectors();
+    }
+
     // Eigen's default constructor leaves a vector uninitialised; these must start at zero.
     static std::array<Vec3, kLegCount> zeroVectors() {
         std::array<Vec3, kLegCount> zeros;

@@ -155,17 +155,20 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
     PlatformCalibrationReport report;
     elapsedS_ = 0.0;
     Vec6 offsetM = Vec6::Zero();  // each leg's jogs so far
-    const auto fail = [&](const std::string& why) {
+    const auto finish = [&](const std::string& why) {
         report.reason = why;
+        report.durationS = elapsedS_;
+        (void)feedTarget_.deactivate();
+        return report;
+    };
+    const auto fail = [&](const std::string& why) {
         // The legs go back to where they started whatever stopped the run (jogs need no
         // tracker); if that fails too, the reason says so.
         std::string back;
         if (controller_.supervisor().state() == SupervisorState::Homed &&
             !returnLegs(offsetM, options, back))
-            report.reason += "; the legs were not returned: " + back;
-        report.durationS = elapsedS_;
-        (void)feedTarget_.deactivate();
-        return report;
+            return finish(why + "; the legs were not returned: " + back);
+        return finish(why);
     };
     if (!(options.poses >= 7) || !(options.legStepM > 0.0) ||
         !(options.legSpanM >= options.legStepM) || !(options.settleS >= 0.0) ||
@@ -215,18 +218,12 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
         report.poses.push_back(a.pose);
     }
     std::string back;
-    if (!returnLegs(offsetM, options, back)) {
-        report.reason = back;
-        report.durationS = elapsedS_;
-        (void)feedTarget_.deactivate();
-        return report;
-    }
+    if (!returnLegs(offsetM, options, back)) return finish(back);
     (void)feedTarget_.deactivate();
 
-    StewartConfig uncorrected = config_.stewart;
-    uncorrected.baseJointCorrectionM = StewartConfig::zeroVectors();
-    uncorrected.platformJointCorrectionM = StewartConfig::zeroVectors();
-    const StewartGeometry layout = StewartGeometry::fromConfig(uncorrected);
+    StewartConfig stewart = config_.stewart;
+    stewart.clearCalibration();
+    const StewartGeometry layout = StewartGeometry::fromConfig(stewart);
     report.fit = calibrateStewartJoints(layout, report.poses, options.fit);
     report.durationS = elapsedS_;
     if (report.fit.status != CalibrationResult::Status::Ok) {
@@ -250,8 +247,8 @@ PlatformCalibrationReport PlatformCalibrationRun::run(const PlatformCalibrationO
             return report;
         }
     }
-    const StewartGeometry corrected = correctedGeometry(layout, report.fit.baseJointCorrectionM,
-                                                        report.fit.platformJointCorrectionM);
+    stewart.setCalibration(report.fit.baseJointCorrectionM, report.fit.platformJointCorrectionM);
+    const StewartGeometry corrected = StewartGeometry::fromConfig(stewart);
     const Vec6& start = report.poses.front().legLengthsM;
     const StewartFkResult before = forwardKinematics(layout, start, layout.homePose);
     const StewartFkResult after = forwardKinematics(corrected, start, layout.homePose);

@@ -91,17 +91,6 @@ const char* toString(CalibrationResult::Status status) {
     return "?";
 }
 
-StewartGeometry correctedGeometry(const StewartGeometry& layout,
-                                  const std::array<Vec3, kLegCount>& baseJointCorrectionM,
-                                  const std::array<Vec3, kLegCount>& platformJointCorrectionM) {
-    StewartGeometry g = layout;
-    for (int i = 0; i < kLegCount; ++i) {
-        g.baseJointsM[i] += baseJointCorrectionM[i];
-        g.platformJointsM[i] += platformJointCorrectionM[i];
-    }
-    return g;
-}
-
 CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
                                          std::span<const CalibrationPose> poses,
                                          const CalibrationSettings& settings) {

@@ -75,9 +75,4 @@ CalibrationResult calibrateStewartJoints(const StewartGeometry& layout,
                                          std::span<const CalibrationPose> poses,
                                          const CalibrationSettings& settings = {});
 
-/// `layout` with the corrections added.
-StewartGeometry correctedGeometry(const StewartGeometry& layout,
-                                  const std::array<Vec3, kLegCount>& baseJointCorrectionM,
-                                  const std::array<Vec3, kLegCount>& platformJointCorrectionM);
-
 }  // namespace m3

@@ -14,10 +14,21 @@
 namespace m3 {
 namespace {
 
-StewartGeometry layout() {
+StewartConfig layoutConfig() {
     StewartConfig config;
     config.homePose << 0.0, 0.0, -0.630, 0.0, 0.0, 0.0;
     deriveStewartGeometry(config);
+    return config;
+}
+
+StewartGeometry layout() {
+    return StewartGeometry::fromConfig(layoutConfig());
+}
+
+/// The geometry the controller builds from a configuration holding the fit's corrections.
+StewartGeometry calibrated(const CalibrationResult& r) {
+    StewartConfig config = layoutConfig();
+    config.setCalibration(r.baseJointCorrectionM, r.platformJointCorrectionM);
     return StewartGeometry::fromConfig(config);
 }
 
@@ -113,8 +124,7 @@ TEST(StewartCalibration, RecoversAnExactMachineExactly) {
     ASSERT_EQ(r.status, CalibrationResult::Status::Ok) << r.reason;
     EXPECT_GT(r.residualRmsBeforeM, 50e-6);  // the machine is off its layout
     EXPECT_LT(r.residualRmsAfterM, 1e-9);
-    const StewartGeometry g =
-        correctedGeometry(layout(), r.baseJointCorrectionM, r.platformJointCorrectionM);
+    const StewartGeometry g = calibrated(r);
     const PredictionError e = predictionError(m, g, rng, 20);
     EXPECT_LT(e.positionRmsM, 1e-9);
     EXPECT_LT(e.orientationRmsRad, 1e-9);
@@ -130,8 +140,7 @@ TEST(StewartCalibration, AbsorbsEachLegsEncoderOffsetAlongTheLeg) {
     const CalibrationResult r = calibrateStewartJoints(layout(), poses);
     ASSERT_EQ(r.status, CalibrationResult::Status::Ok) << r.reason;
     const PredictionError before = predictionError(m, layout(), rng, 20);
-    const StewartGeometry g =
-        correctedGeometry(layout(), r.baseJointCorrectionM, r.platformJointCorrectionM);
+    const StewartGeometry g = calibrated(r);
     const PredictionError after = predictionError(m, g, rng, 20);
     // Measured: 0.04 um of residual; 0.5 % of the layout's errors left (0.35 um, 0.007').
     EXPECT_LT(r.residualRmsAfterM, 0.2e-6);
@@ -149,8 +158,7 @@ TEST(StewartCalibration, ImprovesTheFeedOfABuiltMachineWithAMeasuringInstrument)
     const CalibrationResult r = calibrateStewartJoints(layout(), poses);
     ASSERT_EQ(r.status, CalibrationResult::Status::Ok) << r.reason;
     const PredictionError before = predictionError(m, layout(), rng, 30);
-    const StewartGeometry g =
-        correctedGeometry(layout(), r.baseJointCorrectionM, r.platformJointCorrectionM);
+    const StewartGeometry g = calibrated(r);
     const PredictionError after = predictionError(m, g, rng, 30);
     // Measured: the layout errs by 0.66 mm and 5.8'; calibrated, by 4.2 um and 0.043'.
     EXPECT_GT(before.orientationRmsRad, 3.0 * kArcminRad);

@@ -62,9 +62,9 @@ TEST(DevicesOnThePlant, PulsesTurnTheTrueWinchAndPayOutTheTrueDrum) {
     EXPECT_NEAR(paidOut, drumRadiusM * turned / w.config.winch.gearRatio * (1.0 + strain), 1e-9);
     // The rope winds on its centre, 0.2 + 0.00521 m, as the controller's pitch diameter says:
     // the 20 mm to within 3 sigma of what it does not know, the winding bias (0.3 %) and
-    // spread (0.1 %), and the strain; the bare drum would pay out 2.5 % less.
+    // spread (0.1 %), and the strain; the bare drum would pay out 2.5 % less (0.5 mm, beyond
+    // this bound).
     EXPECT_NEAR(paidOut, 0.02, 0.02 * 3.0 * std::hypot(0.003, 0.001) + 0.02 * 5e-4);
-    EXPECT_NE(paidOut, 0.02);
     // The drive feels the cable: tension x r / 60, a few N·m, far from the alarm.
     EXPECT_GT(w.plant.winchMotorTorqueNm(0), 1.0);
     EXPECT_LT(w.plant.winchMotorTorqueNm(0), 23.8);

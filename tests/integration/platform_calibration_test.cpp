@@ -24,9 +24,11 @@ TEST(PlatformCalibration, TheMachineAsBuiltIgnoresTheControllersCalibration) {
     Config config = loadConfig(test::defaultConfigPath());
     const sim::SimSettings settings = sim::loadSimSettings(test::defaultConfigPath());
     const sim::PlantParameters plain = sim::PlantParameters::draw(config, settings.plant, 3);
-    config.stewart.calibrationGiven = true;
-    config.stewart.baseJointCorrectionM[2] = Vec3(1e-3, -2e-3, 0.5e-3);
-    config.stewart.platformJointCorrectionM[4] = Vec3(-1e-3, 0.0, 2e-3);
+    std::array<Vec3, kLegCount> base = StewartConfig::zeroVectors();
+    std::array<Vec3, kLegCount> platform = StewartConfig::zeroVectors();
+    base[2] = Vec3(1e-3, -2e-3, 0.5e-3);
+    platform[4] = Vec3(-1e-3, 0.0, 2e-3);
+    config.stewart.setCalibration(base, platform);
     const sim::PlantParameters calibrated = sim::PlantParameters::draw(config, settings.plant, 3);
     const StewartGeometry a = plain.stewartGeometry(), b = calibrated.stewartGeometry();
     for (int i = 0; i < kLegCount; ++i) {
@@ -35,8 +37,7 @@ TEST(PlatformCalibration, TheMachineAsBuiltIgnoresTheControllersCalibration) {
     }
     // ... while the controller's geometry takes the corrections.
     const StewartGeometry believed = StewartGeometry::fromConfig(config.stewart);
-    config.stewart.baseJointCorrectionM = StewartConfig::zeroVectors();
-    config.stewart.platformJointCorrectionM = StewartConfig::zeroVectors();
+    config.stewart.clearCalibration();
     const StewartGeometry layout = StewartGeometry::fromConfig(config.stewart);
     EXPECT_NEAR((believed.baseJointsM[2] - layout.baseJointsM[2]).norm(),
                 Vec3(1e-3, -2e-3, 0.5e-3).norm(), 1e-15);

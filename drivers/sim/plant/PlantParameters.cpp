@@ -16,9 +16,7 @@ PlantParameters PlantParameters::draw(const Config& nominal, const PlantSettings
     PlantParameters p;
     p.nominal = nominal;
     // The machine as built: the controller's calibration of it changes nothing of it.
-    p.nominal.stewart.calibrationGiven = false;
-    p.nominal.stewart.baseJointCorrectionM = StewartConfig::zeroVectors();
-    p.nominal.stewart.platformJointCorrectionM = StewartConfig::zeroVectors();
+    p.nominal.stewart.clearCalibration();
     p.settings = settings;
     p.seed = seed;
     p.towerTopsM = nominal.towers.topsM;
